@@ -1,0 +1,38 @@
+// seasweep: ship motions and sea loads by strip theory, as a batch sweep engine.
+#include <iostream>
+
+#include "apps/seasweep/commands.hpp"
+#include "engine/errors.hpp"
+#include "io/errors.hpp"
+
+int main(int argc, char** argv) {
+  using namespace seasweep;
+  CLI::App app{"SeaSweep: ship motions and sea loads in regular waves (Salvesen-Tuck-Faltinsen strip theory)"};
+  app.set_version_flag("--version", std::string(SEASWEEP_VERSION));
+  app.require_subcommand(1);
+  apps::add_hydrostatics_command(app);
+  apps::add_convert_command(app);
+  apps::add_section_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? apps::kExitOk : apps::kExitInputError;
+  } catch (const io::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return apps::kExitInputError;
+  } catch (const io::ConfigError& e) {
+    std::cerr << e.what() << "\n";
+    return apps::kExitInputError;
+  } catch (const engine::ModelError& e) {
+    std::cerr << e.what() << "\n";
+    return apps::kExitInputError;
+  } catch (const io::StoreError& e) {
+    std::cerr << e.what() << "\n";
+    return apps::kExitStoreError;
+  } catch (const std::exception& e) {
+    std::cerr << "seasweep: " << e.what() << "\n";
+    return apps::kExitInputError;
+  }
+  return apps::kExitOk;
+}
