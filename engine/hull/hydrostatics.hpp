@@ -1,0 +1,57 @@
+#pragma once
+// Hydrostatics of the strip model and the restoring coefficients of the equations of motion.
+#include <string>
+#include <vector>
+
+#include "engine/hull/hull.hpp"
+#include "engine/hull/mass.hpp"
+
+namespace seasweep::engine {
+
+// Positions along the ship are in the program frame (x aft) measured from the origin, which
+// lies in the waterplane vertically below (or above) the CG. Heights are above the waterline.
+struct Hydrostatics {
+  double origin_from_fp = 0.0;     // m: x of the origin aft of the FP (= LCG)
+  double volume = 0.0;             // m^3
+  double displacement_mass = 0.0;  // kg, rho * volume
+  double lcb = 0.0;                // m
+  double zb = 0.0;                 // m, centre of buoyancy above the waterline (negative)
+  double keel_z = 0.0;             // m, the deepest offset point
+  double draft = 0.0;              // m, -keel_z
+  double kb = 0.0;                 // m, zb - keel_z
+  double waterplane_area = 0.0;    // m^2
+  double lcf = 0.0;                // m
+  double bm_t = 0.0, bm_l = 0.0;   // m
+  double gm_t = 0.0, gm_l = 0.0;   // m
+  double c33 = 0.0;                // N/m
+  double c35 = 0.0;                // N (= C53)
+  double c44 = 0.0, c55 = 0.0;     // N m
+  double mass = 0.0;               // kg
+  double lcg = 0.0;                // m (0: the origin is at the LCG)
+  double zg = 0.0;                 // m
+  std::vector<std::string> warnings;  // mass/displacement and LCG/LCB mismatches
+};
+
+// Warn when the mass differs from the displacement by more than this fraction (issue #2).
+inline constexpr double kMassMismatchWarning = 0.01;
+// Warn when LCG and LCB differ by more than this fraction of Lpp (issue #2).
+inline constexpr double kLcgMismatchWarning = 0.005;
+
+// Integrals over the strips (uniform cylinders, hull.hpp), the same ones the strip theory uses:
+//   volume = int A dx; LCB, zB its first moments; A_wp = int 2b dx; BM_T = int (2b)^3/12 dx / V;
+//   BM_L = (int x^2 2b dx - A_wp LCF^2) / V; GM = zB + BM - zG;
+//   C33 = rho g A_wp, C35 = -rho g int x 2b dx (strip-theory-stf.md §5),
+//   C55 = rho g int x^2 2b dx + rho g V (zB - zG)  (the V(zB - zG) term kept; docs/theory/hull.md),
+//   C44 = rho g V GM_T.
+Hydrostatics compute_hydrostatics(const Hull& hull, const MassModel& mass);
+
+// The volume, LCB (from the FP) and zB of the strip model alone, needed before the mass
+// properties (the LCG defaults to the LCB).
+struct Buoyancy {
+  double volume = 0.0;
+  double lcb_from_fp = 0.0;
+  double zb = 0.0;
+};
+Buoyancy compute_buoyancy(const Hull& hull);
+
+}  // namespace seasweep::engine

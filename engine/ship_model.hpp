@@ -1,0 +1,55 @@
+#pragma once
+// Everything one ship's input (deck or TOML) holds, in SI units and the program frame.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/hull/hull.hpp"
+#include "engine/hull/mass.hpp"
+#include "engine/roll/roll_damping_input.hpp"
+
+namespace seasweep::engine {
+
+// Data Card Sets 16-20: the conditions a file asks for (a sweep config may override them).
+struct ConditionMatrix {
+  std::vector<double> headings_deg;       // 180 head seas, 90 beam seas (from starboard), 0 following
+  std::vector<double> froude_numbers;
+  std::vector<double> wave_steepness;     // lambda/H (INWSTP)
+  std::vector<double> wavelength_ratios;  // lambda/Lpp
+  friend bool operator==(const ConditionMatrix&, const ConditionMatrix&) = default;
+};
+
+enum class IrregularFrequencyTreatment { lid, interpolate, none };
+enum class PrintOption { max, min };  // Set 2 PRNTOP
+
+// Data Card Set 21: the 2-D coefficient grid in nondimensional omega_e sqrt(Lpp/g).
+struct FrequencyGridRequest {
+  std::optional<int> count;
+  std::optional<double> min_nondimensional;
+  std::optional<double> max_nondimensional;
+  friend bool operator==(const FrequencyGridRequest&, const FrequencyGridRequest&) = default;
+};
+
+struct AnalysisOptions {
+  bool loads = false;       // Set 23 ML = 2
+  bool end_terms = false;   // Set 23 IEND = 1: transom end terms at the section `transom_section`
+  int transom_section = 0;  // Set 15 IXAST: 1-based sequence number among the NST-2 sections
+  std::vector<int> pressure_sections;  // Set 29: 1-based section numbers with pressures (empty: none)
+  std::vector<int> printed_cuts;       // Set 30: 1-based cut numbers printed in the classic report
+  FrequencyGridRequest frequency_grid;  // Set 21
+  IrregularFrequencyTreatment irregular_frequencies = IrregularFrequencyTreatment::lid;  // Set 22
+  PrintOption print = PrintOption::max;
+  friend bool operator==(const AnalysisOptions&, const AnalysisOptions&) = default;
+};
+
+struct ShipModel {
+  std::string title;  // Set 3
+  Hull hull;
+  MassModel mass;
+  RollDampingInput roll_damping;
+  ConditionMatrix conditions;
+  AnalysisOptions options;
+  friend bool operator==(const ShipModel&, const ShipModel&) = default;
+};
+
+}  // namespace seasweep::engine

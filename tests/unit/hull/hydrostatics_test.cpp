@@ -1,0 +1,57 @@
+#include "engine/hull/hydrostatics.hpp"
+
+#include <gtest/gtest.h>
+
+#include "io/config/hull_toml.hpp"
+
+namespace seasweep::engine {
+namespace {
+
+// Strip sums and polygon integrals are exact for a box; 1e-12 leaves room for summation round-off.
+constexpr double kClosedForm = 1e-12;
+
+void expect_relative(double actual, double expected, double scale, const char* what) {
+  EXPECT_NEAR(actual, expected, kClosedForm * std::abs(scale)) << what;
+}
+
+TEST(BoxBargeHydrostatics, EveryQuantityEqualsItsClosedForm) {
+  const ShipModel m = io::read_hull_toml(SEASWEEP_SOURCE_DIR "/configs/hulls/box-barge.toml");
+  const double l = 100.0, b = 20.0, t = 5.0, zg = -1.0, rho = 1025.0, g = 9.80665;
+  const Hydrostatics h = compute_hydrostatics(m.hull, m.mass);
+  const double v = l * b * t, awp = l * b, zb = -t / 2.0;
+  const double bm_t = b * b / (12.0 * t), bm_l = l * l / (12.0 * t);
+  expect_relative(h.volume, v, v, "volume");
+  expect_relative(h.displacement_mass, rho * v, rho * v, "displacement");
+  expect_relative(h.mass, rho * v, rho * v, "mass");
+  expect_relative(h.origin_from_fp, l / 2.0, l, "origin at the LCG");
+  expect_relative(h.lcb, 0.0, l, "LCB");
+  expect_relative(h.kb, t / 2.0, t, "KB");
+  expect_relative(h.zb, zb, t, "zB");
+  expect_relative(h.draft, t, t, "draft");
+  expect_relative(h.waterplane_area, awp, awp, "waterplane area");
+  expect_relative(h.lcf, 0.0, l, "LCF");
+  expect_relative(h.bm_t, bm_t, bm_t, "BM_T");
+  expect_relative(h.bm_l, bm_l, bm_l, "BM_L");
+  expect_relative(h.gm_t, zb + bm_t - zg, bm_t, "GM_T");
+  expect_relative(h.gm_l, zb + bm_l - zg, bm_l, "GM_L");
+  expect_relative(h.zg, zg, t, "zG");
+  expect_relative(h.c33, rho * g * awp, rho * g * awp, "C33");
+  expect_relative(h.c35, 0.0, rho * g * awp * l, "C35");
+  const double c55 = rho * g * b * l * l * l / 12.0 + rho * g * v * (zb - zg);
+  expect_relative(h.c55, c55, c55, "C55 with the V (zB - zG) term");
+  expect_relative(h.c44, rho * g * v * (zb + bm_t - zg), rho * g * v * bm_t, "C44");
+  EXPECT_TRUE(h.warnings.empty());
+}
+
+TEST(Hydrostatics, WarnsWhenMassAndLcgDisagreeWithTheBuoyancy) {
+  ShipModel m = io::read_hull_toml(SEASWEEP_SOURCE_DIR "/configs/hulls/box-barge.toml");
+  auto& sections = std::get<std::vector<SectionMass>>(m.mass);
+  sections[1].mass *= 10.0;  // a heavy bow: 45 % more mass, LCG well forward
+  const Hydrostatics h = compute_hydrostatics(m.hull, m.mass);
+  ASSERT_EQ(h.warnings.size(), 2u);
+  EXPECT_NE(h.warnings[0].find("differs from the displacement"), std::string::npos);
+  EXPECT_NE(h.warnings[1].find("LCG differs from LCB"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace seasweep::engine
