@@ -1,0 +1,67 @@
+#pragma once
+// The plain value one condition's solve produces: data, status and diagnostics
+// (../shared/design/architecture.md). Complex amplitudes follow docs/conventions.md:
+// x(t) = Re{X exp(i omega_e t)}, phase lag = -arg X, relative to the crest at the origin.
+#include <complex>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace seasweep::engine {
+
+// One row of the condition matrix of a hull: heading, Froude number and wave steepness; each
+// condition covers every wavelength ratio of the sweep.
+struct Condition {
+  double heading_deg = 180.0;  // 180 head seas, 90 beam seas (waves from starboard), 0 following
+  double froude_number = 0.0;
+  double wave_steepness = 50.0;  // lambda/H (SMP's INWSTP): wave slope k zeta_a = pi / (lambda/H)
+  friend bool operator==(const Condition&, const Condition&) = default;
+};
+
+// Stored as int8 in the store's `status` variable (docs/store-schema.md).
+enum class ConditionStatus : std::int8_t {
+  not_computed = 0,
+  ok = 1,
+  ok_with_warnings = 2,  // e.g. |omega_e| below the threshold at some wavelengths, roll iteration not converged
+  numerical_failure = -1,
+  invalid_input = -2,
+  internal_error = -3,
+};
+
+inline constexpr int kDegreesOfFreedom = 6;  // surge, sway, heave, roll, pitch, yaw
+inline constexpr int kLoadComponents = 5;    // V2 horizontal shear, V3 vertical shear, V4 torsion, V5, V6 bending
+
+struct RollIterationRecord {
+  int iterations = 0;
+  double max_roll_amplitude = 0.0;  // rad, the converged maximum actual roll amplitude over the wavelengths
+  double b44_equivalent = 0.0;      // N m s, the linearised viscous roll damping used last
+  bool converged = true;
+};
+
+struct ConditionResult {
+  std::size_t condition_id = 0;  // index in the sweep's condition matrix (stable across runs and shards)
+  Condition condition;
+  ConditionStatus status = ConditionStatus::not_computed;
+  std::string message;                // why it failed, or the warnings joined
+  std::vector<std::string> warnings;
+
+  // Per wavelength ratio, in the sweep's order.
+  std::vector<double> wave_frequency;       // rad/s
+  std::vector<double> wavenumber;           // rad/m
+  std::vector<double> encounter_frequency;  // rad/s, with its sign (<= 0 possible in following seas)
+  std::vector<std::uint8_t> low_encounter_frequency;  // 1 where |omega_e| is below the validity threshold
+
+  // motion[w * 6 + j]: mode j (0 surge .. 5 yaw) at wavelength w; translations per wave amplitude,
+  // rotations per wave slope k zeta_a.
+  std::vector<std::complex<double>> motion;
+  // load[(w * n_cuts + c) * 5 + v]: shear / (rho g zeta_a B Lpp), moments / (rho g zeta_a B Lpp^2).
+  std::vector<std::complex<double>> load;
+  std::size_t n_cuts = 0;
+  // pressure[w * n_points + p]: p / (rho g zeta_a).
+  std::vector<std::complex<double>> pressure;
+  std::size_t n_pressure_points = 0;
+
+  RollIterationRecord roll;
+};
+
+}  // namespace seasweep::engine
