@@ -15,5 +15,6 @@ inline constexpr int kExitInterrupted = 130;
 void add_hydrostatics_command(CLI::App& app);
 void add_convert_command(CLI::App& app);
 void add_section_command(CLI::App& app);
+void add_run_command(CLI::App& app);
 
 }  // namespace seasweep::apps

@@ -13,8 +13,11 @@ int main(int argc, char** argv) {
   apps::add_hydrostatics_command(app);
   apps::add_convert_command(app);
   apps::add_section_command(app);
+  apps::add_run_command(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? apps::kExitOk : apps::kExitInputError;

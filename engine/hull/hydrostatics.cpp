@@ -63,8 +63,10 @@ Hydrostatics compute_hydrostatics(const Hull& hull, const MassModel& mass) {
   h.gm_l = h.zb + h.bm_l - h.zg;
   h.c33 = rho * g * awp;
   h.c35 = -rho * g * awp_x;
-  h.c55 = rho * g * awp_x2 + rho * g * h.volume * (h.zb - h.zg);
-  h.c44 = rho * g * h.volume * h.gm_t;
+  // The weight acts through the CG with the ship's own mass, so that these equal the sums of the
+  // sectional restoring moments of the loads when the mass differs from the displacement.
+  h.c55 = rho * g * (awp_x2 + h.volume * h.zb) - h.mass * g * h.zg;
+  h.c44 = rho * g * (i_t + h.volume * h.zb) - h.mass * g * h.zg;
 
   if (std::abs(h.mass - h.displacement_mass) > kMassMismatchWarning * h.displacement_mass) {
     std::ostringstream w;

@@ -41,8 +41,8 @@ inline constexpr double kLcgMismatchWarning = 0.005;
 //   volume = int A dx; LCB, zB its first moments; A_wp = int 2b dx; BM_T = int (2b)^3/12 dx / V;
 //   BM_L = (int x^2 2b dx - A_wp LCF^2) / V; GM = zB + BM - zG;
 //   C33 = rho g A_wp, C35 = -rho g int x 2b dx (strip-theory-stf.md §5),
-//   C55 = rho g int x^2 2b dx + rho g V (zB - zG)  (the V(zB - zG) term kept; docs/theory/hull.md),
-//   C44 = rho g V GM_T.
+//   C55 = rho g (int x^2 2b dx + V zB) - M g zG  (the V(zB - zG) term kept; docs/theory/hull.md),
+//   C44 = rho g (int (2b)^3/12 dx + V zB) - M g zG, which is rho g V GM_T when M = rho V.
 Hydrostatics compute_hydrostatics(const Hull& hull, const MassModel& mass);
 
 // The volume, LCB (from the FP) and zB of the strip model alone, needed before the mass

@@ -1,0 +1,28 @@
+#pragma once
+// The section table of one hull: its interior sections on a frequency grid that covers every
+// encounter frequency of the conditions to be solved.
+#include <vector>
+
+#include "engine/section/section_table.hpp"
+#include "engine/ship_model.hpp"
+
+namespace seasweep::engine {
+
+// The smallest and largest |omega_e| (rad/s) over the headings, Froude numbers and wavelength
+// ratios, and whether omega_e reaches (or crosses) zero.
+struct EncounterRange {
+  double min_omega = 0.0;
+  double max_omega = 0.0;
+};
+EncounterRange encounter_range(const Hull& hull, const std::vector<double>& headings_deg, const std::vector<double>& froude_numbers,
+                               const std::vector<double>& wavelength_ratios);
+
+// The grid: Data Card Set 21 where given (NFR, OMIN, OMAX nondimensional omega sqrt(Lpp/g); blank
+// fields from the default rule), otherwise default_frequency_grid over the encounter range.
+std::vector<double> section_frequency_grid(const Hull& hull, const FrequencyGridRequest& request, const EncounterRange& range);
+
+// The interior sections of `hull` with `options.irregular` set from the treatment.
+SectionTableInput section_table_input(const Hull& hull, std::vector<double> omegas, IrregularFrequencyTreatment treatment,
+                                      CloseFitOptions options = {});
+
+}  // namespace seasweep::engine

@@ -1,0 +1,25 @@
+#include "engine/strip/prepared_hull.hpp"
+
+#include "engine/strip/hull_section_table.hpp"
+
+namespace seasweep::engine {
+
+SectionTableBuilder section_table_builder(const ShipModel& ship, const ConditionMatrix& conditions, const CloseFitOptions& options) {
+  const EncounterRange range =
+      encounter_range(ship.hull, conditions.headings_deg, conditions.froude_numbers, conditions.wavelength_ratios);
+  std::vector<double> grid = section_frequency_grid(ship.hull, ship.options.frequency_grid, range);
+  return SectionTableBuilder(section_table_input(ship.hull, std::move(grid), ship.options.irregular_frequencies, options));
+}
+
+PreparedHull prepare_hull(const ShipModel& ship, const ConditionMatrix& conditions, const CloseFitOptions& options) {
+  StripModel model = make_strip_model(ship);
+  const SectionTableBuilder builder = section_table_builder(ship, conditions, options);
+  std::vector<SectionCell> cells;
+  cells.reserve(builder.section_count() * builder.frequency_count());
+  for (std::size_t s = 0; s < builder.section_count(); ++s) {
+    for (std::size_t f = 0; f < builder.frequency_count(); ++f) cells.push_back(builder.solve_cell(s, f));
+  }
+  return {std::move(model), builder.assemble(std::move(cells))};
+}
+
+}  // namespace seasweep::engine
