@@ -3,6 +3,7 @@
 // encounter frequency of the conditions to be solved.
 #include <vector>
 
+#include "engine/section/frequency_grid.hpp"
 #include "engine/section/section_table.hpp"
 #include "engine/ship_model.hpp"
 
@@ -18,8 +19,10 @@ EncounterRange encounter_range(const Hull& hull, const std::vector<double>& head
                                const std::vector<double>& wavelength_ratios);
 
 // The grid: Data Card Set 21 where given (NFR, OMIN, OMAX nondimensional omega sqrt(Lpp/g); blank
-// fields from the default rule), otherwise default_frequency_grid over the encounter range.
-std::vector<double> section_frequency_grid(const Hull& hull, const FrequencyGridRequest& request, const EncounterRange& range);
+// fields from the default rule), otherwise `default_count` frequencies of default_frequency_grid
+// over the encounter range (widened around a single frequency).
+std::vector<double> section_frequency_grid(const Hull& hull, const FrequencyGridRequest& request, const EncounterRange& range,
+                                           int default_count = kDefaultFrequencyCount);
 
 // The interior sections of `hull` with `options.irregular` set from the treatment.
 SectionTableInput section_table_input(const Hull& hull, std::vector<double> omegas, IrregularFrequencyTreatment treatment,

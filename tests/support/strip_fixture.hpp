@@ -30,7 +30,7 @@ inline SolvedHull wigley_case(const WigleyParticulars& w, int stations, int offs
   engine::ShipModel ship{"wigley", hull, mass, {}, {headings, froude_numbers, {50.0}, ratios}, analysis};
   engine::StripModel model = engine::make_strip_model(ship);
   const engine::EncounterRange range = engine::encounter_range(hull, headings, froude_numbers, ratios);
-  std::vector<double> grid = engine::default_frequency_grid(range.min_omega, range.max_omega, frequencies);
+  std::vector<double> grid = engine::section_frequency_grid(hull, {}, range, frequencies);
   engine::SectionTable table = engine::build_section_table(
       engine::section_table_input(hull, grid, engine::IrregularFrequencyTreatment::lid, options));
   return {std::move(ship), std::move(model), std::move(table)};
