@@ -4,8 +4,7 @@
 #include <memory>
 
 #include "apps/seasweep/commands.hpp"
-#include "engine/strip/prepared_hull.hpp"
-#include "engine/strip/solve_condition.hpp"
+#include "engine/condition/prepared_hull.hpp"
 #include "io/errors.hpp"
 #include "io/hull_file.hpp"
 #include "io/report/motion_table.hpp"
@@ -49,7 +48,7 @@ int run(const RunOptions& o) {
       for (double fn : m.conditions.froude_numbers) {
         for (double steepness : m.conditions.wave_steepness) {
           const engine::ConditionResult r =
-              engine::solve_condition(prepared.model, prepared.table, {heading, fn, steepness}, m.conditions.wavelength_ratios);
+              engine::solve_condition(prepared, {heading, fn, steepness}, m.conditions.wavelength_ratios);
           if (static_cast<int>(r.status) < 0) any_failed = true;
           if (!o.quiet) io::print_motion_table(std::cout, m.hull.name(), r, m.conditions.wavelength_ratios);
           if (csv.is_open()) io::write_motion_csv(csv, m.hull.name(), r, m.conditions.wavelength_ratios, header);

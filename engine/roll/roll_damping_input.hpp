@@ -33,7 +33,7 @@ struct RollDampingPair {
 };
 
 struct RollDampingInput {
-  RollDampingModel model = RollDampingModel::smp_option1;
+  RollDampingModel model = RollDampingModel::none;  // TOML default; a deck always sets IDAMP
   int option2_method = 0;  // IPRCNT: 1 user percentages (Set 33), 2 percentages from Option 1
   double kinematic_viscosity = 1.1892e-6;  // m^2/s (VNY), seawater at 15 degC (ITTC 7.5-02-01-03)
   double submerged_length = 0.0;           // m (AMODL), for the Reynolds number

@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "engine/errors.hpp"
-#include "engine/strip/prepared_hull.hpp"
+#include "engine/condition/prepared_hull.hpp"
 
 namespace seasweep::engine {
 namespace {
@@ -113,12 +113,11 @@ SweepSummary run_sweep(const SweepPlan& plan, ResultSink& sink, const SweepContr
       const Clock::time_point t0 = Clock::now();
       try {
         const ShipModel& ship = *plan.hulls[w.hull];
-        StripModel model = make_strip_model(ship);
         const SectionTableBuilder builder = section_table_builder(ship, plan.matrix, plan.section_options);
         const std::size_t nf = builder.frequency_count();
         std::vector<SectionCell> cells(builder.section_count() * nf);
         oneapi::tbb::parallel_for(std::size_t{0}, cells.size(), [&](std::size_t c) { cells[c] = builder.solve_cell(c / nf, c % nf); });
-        out.prepared = std::make_shared<const PreparedHull>(PreparedHull{std::move(model), builder.assemble(std::move(cells))});
+        out.prepared = std::make_shared<const PreparedHull>(make_prepared_hull(ship, builder.assemble(std::move(cells))));
       } catch (const ModelError& e) {
         out.error = std::string("hull preparation: ") + e.what();
         out.error_status = ConditionStatus::invalid_input;
@@ -157,7 +156,7 @@ SweepSummary run_sweep(const SweepPlan& plan, ResultSink& sink, const SweepContr
         return out;
       }
       const Clock::time_point t0 = Clock::now();
-      out.result = solve_condition(p.prepared->model, p.prepared->table, condition_of(plan, grid.index(c.id)),
+      out.result = solve_condition(*p.prepared, condition_of(plan, grid.index(c.id)),
                                    plan.matrix.wavelength_ratios, plan.solve_options);
       out.result.condition_id = c.id;
       solve_time.add(seconds_since(t0));

@@ -11,7 +11,7 @@
 
 #include "engine/section/close_fit.hpp"
 #include "engine/ship_model.hpp"
-#include "engine/strip/solve_condition.hpp"
+#include "engine/condition/solve_condition.hpp"
 #include "engine/sweep/condition_grid.hpp"
 #include "engine/sweep/result_sink.hpp"
 

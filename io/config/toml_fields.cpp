@@ -151,6 +151,26 @@ std::optional<std::vector<long long>> TomlTable::integers(const std::string& key
   return out;
 }
 
+std::optional<std::vector<std::string>> TomlTable::strings(const std::string& key, bool required) {
+  const toml::node* n = find(key, required);
+  if (!n) return std::nullopt;
+  const toml::array* a = n->as_array();
+  if (!a) {
+    problems_.add(n->source(), full_key(key), "found " + type_name(*n) + "; expected an array of strings");
+    return std::nullopt;
+  }
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = *a->get(i);
+    if (auto v = e.value_exact<std::string>()) {
+      out.push_back(*v);
+    } else {
+      problems_.add(e.source(), full_key(key) + "[" + std::to_string(i) + "]", "found " + type_name(e) + "; expected a string");
+    }
+  }
+  return out;
+}
+
 std::optional<TomlTable> TomlTable::table(const std::string& key, bool required) {
   const toml::node* n = find(key, required);
   if (!n) return std::nullopt;

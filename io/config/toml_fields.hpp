@@ -38,10 +38,13 @@ class TomlTable {
   // A number array; NaN entries are allowed only when `allow_nan` (an "undefined" value).
   std::optional<std::vector<double>> numbers(const std::string& key, bool required, bool allow_nan = false);
   std::optional<std::vector<long long>> integers(const std::string& key, bool required);
+  std::optional<std::vector<std::string>> strings(const std::string& key, bool required);
   // Sub-tables and arrays of tables; the returned tables refer into the document.
   std::optional<TomlTable> table(const std::string& key, bool required);
   std::vector<TomlTable> tables(const std::string& key, bool required);
 
+  // Whether `key` holds a table (without marking it used).
+  bool holds_table(const std::string& key) const { return table_.get(key) && table_.get(key)->is_table(); }
   // Reports every key that no accessor asked for.
   void reject_unknown_keys();
   void problem(const std::string& key, const std::string& message);

@@ -3,17 +3,15 @@
 #include <vector>
 
 #include "engine/section/frequency_grid.hpp"
+#include "engine/condition/solve_condition.hpp"
 #include "engine/strip/hull_section_table.hpp"
-#include "engine/strip/solve_condition.hpp"
-#include "engine/strip/strip_model.hpp"
 #include "tests/support/sample_hulls.hpp"
 
 namespace seasweep::test {
 
 struct SolvedHull {
   engine::ShipModel ship;
-  engine::StripModel model;
-  engine::SectionTable table;
+  engine::PreparedHull prepared;
 };
 
 // Wigley with zG = zB (so that the long-wave pitch and roll limits are exactly 1), kxx = 0.35 B,
@@ -28,12 +26,12 @@ inline SolvedHull wigley_case(const WigleyParticulars& w, int stations, int offs
   analysis.end_terms = end_terms;
   analysis.transom_section = stations - 2;
   engine::ShipModel ship{"wigley", hull, mass, {}, {headings, froude_numbers, {50.0}, ratios}, analysis};
-  engine::StripModel model = engine::make_strip_model(ship);
   const engine::EncounterRange range = engine::encounter_range(hull, headings, froude_numbers, ratios);
   std::vector<double> grid = engine::section_frequency_grid(hull, {}, range, frequencies);
   engine::SectionTable table = engine::build_section_table(
       engine::section_table_input(hull, grid, engine::IrregularFrequencyTreatment::lid, options));
-  return {std::move(ship), std::move(model), std::move(table)};
+  engine::PreparedHull prepared = engine::make_prepared_hull(ship, std::move(table));
+  return {std::move(ship), std::move(prepared)};
 }
 
 }  // namespace seasweep::test

@@ -24,7 +24,7 @@ HeavePitch solve(int stations, int offsets, int panels_per_segment) {
   options.panels_per_segment = panels_per_segment;
   const std::vector<double> ratios{1.25};
   const test::SolvedHull h = test::wigley_case({}, stations, offsets, {180.0}, {0.2}, ratios, 8, options);
-  const ConditionResult r = solve_condition(h.model, h.table, {180.0, 0.2, 50.0}, ratios);
+  const ConditionResult r = solve_condition(h.prepared, {180.0, 0.2, 50.0}, ratios);
   return {std::abs(r.motion[2]), std::abs(r.motion[4])};
 }
 

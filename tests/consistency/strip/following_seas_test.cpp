@@ -20,9 +20,9 @@ TEST(FollowingSeas, FlagLowEncounterFrequenciesAndNeverReturnAnUnexplainedNan) {
   ratios.push_back(kZeroCrossing);
   const test::SolvedHull h = test::wigley_case({}, 15, 9, {0.0, 30.0}, {kFroude}, ratios, 16);
   for (double mu : {0.0, 30.0}) {
-    const ConditionResult r = solve_condition(h.model, h.table, {mu, kFroude, 50.0}, ratios);
+    const ConditionResult r = solve_condition(h.prepared, {mu, kFroude, 50.0}, ratios);
     ASSERT_EQ(r.status, ConditionStatus::ok_with_warnings) << r.message;
-    const double scale = std::sqrt(h.model.lpp / h.model.gravity);
+    const double scale = std::sqrt(h.prepared.model.lpp / h.prepared.model.gravity);
     bool negative = false;
     for (std::size_t w = 0; w < ratios.size(); ++w) {
       const double omega_nd = std::abs(r.encounter_frequency[w]) * scale;
@@ -45,9 +45,9 @@ TEST(FollowingSeas, FlagLowEncounterFrequenciesAndNeverReturnAnUnexplainedNan) {
 // conjugated (omega_0 -> -omega_0, k -> -k), term by term.
 TEST(FollowingSeas, NegativeEncounterFrequencyIsTheConjugateOfThePositiveProblem) {
   const test::SolvedHull h = test::wigley_case({}, 15, 9, {0.0}, {kFroude}, {0.4}, 16);
-  const double g = h.model.gravity, speed = kFroude * std::sqrt(g * h.model.lpp);
+  const double g = h.prepared.model.gravity, speed = kFroude * std::sqrt(g * h.prepared.model.lpp);
   IncidentWave wave;
-  wave.wavenumber = 2.0 * M_PI / (0.4 * h.model.lpp);
+  wave.wavenumber = 2.0 * M_PI / (0.4 * h.prepared.model.lpp);
   wave.wave_frequency = std::sqrt(g * wave.wavenumber);
   wave.kx = -wave.wavenumber * std::cos(0.5);
   wave.ky = -wave.wavenumber * std::sin(0.5);
@@ -57,8 +57,8 @@ TEST(FollowingSeas, NegativeEncounterFrequencyIsTheConjugateOfThePositiveProblem
 
   std::vector<SectionState> direct, conjugate;
   std::vector<SectionCoefficients> coefficients;
-  for (std::size_t s = 0; s < h.table.section_count(); ++s) {
-    direct.push_back(h.table.at(s, omega));
+  for (std::size_t s = 0; s < h.prepared.table.section_count(); ++s) {
+    direct.push_back(h.prepared.table.at(s, omega));
     conjugate.push_back(direct.back());
     conjugate.back().psi_sway = direct.back().psi_sway.conjugate();
     conjugate.back().psi_heave = direct.back().psi_heave.conjugate();
@@ -68,12 +68,12 @@ TEST(FollowingSeas, NegativeEncounterFrequencyIsTheConjugateOfThePositiveProblem
   auto sections = [&](std::vector<SectionState>& states) {
     std::vector<StripWaveSection> out;
     for (std::size_t s = 0; s < states.size(); ++s) {
-      out.push_back({h.model.spans[s], &h.table.panels(s), &states[s].psi_sway, &states[s].psi_heave, &states[s].psi_roll});
+      out.push_back({h.prepared.model.spans[s], &h.prepared.table.panels(s), &states[s].psi_sway, &states[s].psi_heave, &states[s].psi_roll});
     }
     return out;
   };
-  const Matrix6cd t_negative = radiation_matrix({h.model.spans, coefficients, -omega, speed, std::nullopt, 0.0});
-  const Matrix6cd t_positive = radiation_matrix({h.model.spans, coefficients, omega, speed, std::nullopt, 0.0});
+  const Matrix6cd t_negative = radiation_matrix({h.prepared.model.spans, coefficients, -omega, speed, std::nullopt, 0.0});
+  const Matrix6cd t_positive = radiation_matrix({h.prepared.model.spans, coefficients, omega, speed, std::nullopt, 0.0});
   EXPECT_LT((t_negative - t_positive.conjugate()).norm(), 1e-12 * t_positive.norm());
 
   IncidentWave mirrored = wave;

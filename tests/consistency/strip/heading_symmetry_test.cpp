@@ -15,8 +15,8 @@ TEST(HeadingSymmetry, MirroredHeadingsGiveEqualVerticalAndOppositeLateralMotions
   const std::vector<double> ratios{0.6, 1.0, 1.5, 3.0};
   const test::SolvedHull h = test::wigley_case({}, 15, 9, {135.0, 225.0, 30.0, 330.0}, {0.25}, ratios, 16);
   for (double mu : {135.0, 30.0}) {
-    const ConditionResult a = solve_condition(h.model, h.table, {mu, 0.25, 50.0}, ratios);
-    const ConditionResult b = solve_condition(h.model, h.table, {360.0 - mu, 0.25, 50.0}, ratios);
+    const ConditionResult a = solve_condition(h.prepared, {mu, 0.25, 50.0}, ratios);
+    const ConditionResult b = solve_condition(h.prepared, {360.0 - mu, 0.25, 50.0}, ratios);
     ASSERT_EQ(a.status, ConditionStatus::ok) << a.message;
     double largest = 0.0;
     for (const auto& x : a.motion) largest = std::max(largest, std::abs(x));

@@ -27,7 +27,7 @@ double lag_deg(std::complex<double> x) { return -std::arg(x) * 180.0 / M_PI; }
 class HeadSeas : public ::testing::TestWithParam<double> {};
 
 TEST_P(HeadSeas, HeaveTendsToOneInPhaseAndPitchToOneLeadingByNinetyDegrees) {
-  const ConditionResult r = solve_condition(hull().model, hull().table, {180.0, GetParam(), 50.0}, {kLongRatio, 2 * kLongRatio});
+  const ConditionResult r = solve_condition(hull().prepared, {180.0, GetParam(), 50.0}, {kLongRatio, 2 * kLongRatio});
   ASSERT_EQ(r.status, ConditionStatus::ok) << r.message;
   EXPECT_NEAR(std::abs(mode(r, 0, 2)), 1.0, kVerticalTolerance);
   EXPECT_NEAR(lag_deg(mode(r, 0, 2)), 0.0, kPhaseToleranceDeg);
@@ -41,7 +41,7 @@ TEST_P(HeadSeas, HeaveTendsToOneInPhaseAndPitchToOneLeadingByNinetyDegrees) {
 INSTANTIATE_TEST_SUITE_P(FroudeNumbers, HeadSeas, ::testing::Values(0.0, 0.3));
 
 TEST(BeamSeasAtZeroSpeed, RollPerWaveSlopeAndSwayTendToOne) {
-  const ConditionResult r = solve_condition(hull().model, hull().table, {90.0, 0.0, 50.0}, {kLongRatio, 2 * kLongRatio});
+  const ConditionResult r = solve_condition(hull().prepared, {90.0, 0.0, 50.0}, {kLongRatio, 2 * kLongRatio});
   ASSERT_EQ(r.status, ConditionStatus::ok) << r.message;
   // Waves from starboard: the starboard side rises first, eta4 -> +i k zeta_a; sway follows the
   // orbital displacement towards port, eta2 -> +i zeta_a (lag -90 deg).

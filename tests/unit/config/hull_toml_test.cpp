@@ -38,7 +38,7 @@ TEST(HullToml, ReadsAMinimalHullWithDefaults) {
   EXPECT_EQ(m.hull.water_density(), engine::kSeawaterDensity);
   EXPECT_EQ(m.hull.stations().size(), 3u);
   EXPECT_EQ(m.hull.stations()[1].kind, engine::SectionKind::surface_piercing);
-  EXPECT_EQ(m.roll_damping.model, engine::RollDampingModel::smp_option1);
+  EXPECT_EQ(m.roll_damping.model, engine::RollDampingModel::none);
 }
 
 TEST(HullToml, EverySampleHullSurvivesAWriteReadRoundTrip) {

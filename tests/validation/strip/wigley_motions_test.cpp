@@ -59,7 +59,7 @@ TEST(WigleyHeadSeas, HeaveAndPitchOfWigleyIAndIIIAgreeWithJourneesMeasurements) 
     const test::SolvedHull h = test::wigley_case(w, 41, 17, {180.0}, fns, ratios, 30);
     for (const Measurement& m : data) {
       if (m.model != model) continue;
-      const ConditionResult r = solve_condition(h.model, h.table, {180.0, m.fn, 50.0}, {m.ratio});
+      const ConditionResult r = solve_condition(h.prepared, {180.0, m.fn, 50.0}, {m.ratio});
       ASSERT_EQ(r.status, ConditionStatus::ok) << r.message;
       const bool heave = m.quantity == "heave_rao";
       const double computed = std::abs(r.motion[heave ? 2 : 4]);

@@ -1,6 +1,9 @@
 #pragma once
-// One hull made ready for its condition solves: the strip model and the section table on a
-// grid that covers the encounter frequencies of the given conditions.
+// One hull made ready for its condition solves: the strip model, the section table on a grid that
+// covers the encounter frequencies of the conditions, and the viscous roll-damping model.
+#include <optional>
+
+#include "engine/roll/viscous_roll_damping.hpp"
 #include "engine/section/section_table.hpp"
 #include "engine/ship_model.hpp"
 #include "engine/strip/strip_model.hpp"
@@ -10,13 +13,20 @@ namespace seasweep::engine {
 struct PreparedHull {
   StripModel model;
   SectionTable table;
+  std::optional<ViscousRollDampingModel> roll_damping;  // absent for roll_damping = "none"
+  // The file's own conditions and roll inputs: THMD (Set 31) and the Set 32 columns are indexed by them.
+  ConditionMatrix own_conditions;
+  RollDampingInput roll_input;
 };
 
 // The section-table builder for `ship` and `conditions` (the grid from Data Card Set 21 or the
 // default rule, the irregular-frequency treatment from the ship's options). A task graph solves
-// its cells in parallel; build_section_table solves them serially.
+// its cells in parallel.
 SectionTableBuilder section_table_builder(const ShipModel& ship, const ConditionMatrix& conditions,
                                           const CloseFitOptions& options = {});
+
+// Everything else of the prepared hull around a built table. Throws ModelError.
+PreparedHull make_prepared_hull(const ShipModel& ship, SectionTable table);
 
 // Serial convenience for single runs and tests.
 PreparedHull prepare_hull(const ShipModel& ship, const ConditionMatrix& conditions, const CloseFitOptions& options = {});

@@ -1,0 +1,30 @@
+#pragma once
+// The motions of one condition (heading, Froude number, wave steepness) over the sweep's
+// wavelengths: a pure function, safe to call from any thread (architecture.md).
+#include <vector>
+
+#include "engine/condition/prepared_hull.hpp"
+#include "engine/roll/roll_iteration.hpp"
+#include "engine/strip/condition_result.hpp"
+#include "engine/strip/wavelength_state.hpp"
+
+namespace seasweep::engine {
+
+struct SolveOptions {
+  double low_encounter_frequency = kLowEncounterFrequency;
+  double minimum_encounter_frequency = kMinimumEncounterFrequency;
+  RollLinearisation roll_linearisation = RollLinearisation::smp_maximum;
+  double roll_tolerance = kRollToleranceRad;
+  int roll_max_iterations = kRollMaxIterations;
+};
+
+// Solves the surge-heave-pitch and sway-roll-yaw systems at every wavelength ratio (lambda/Lpp):
+//   [-omega_e^2 (M + A) + i omega_e B + C] eta = F   (strip-theory-stf.md §2),
+// with 2-D data from the hull's table at |omega_e| (conjugated where omega_e < 0, since a motion
+// Re{X e^{i omega t}} at omega < 0 is the conjugate problem at |omega|), and the viscous roll
+// damping of the hull's model by the quasi-linear roll iteration (engine/roll/roll_iteration.hpp).
+// Numerical failures become the result's status, never an exception.
+ConditionResult solve_condition(const PreparedHull& hull, const Condition& condition, const std::vector<double>& wavelength_ratios,
+                                const SolveOptions& options = {});
+
+}  // namespace seasweep::engine

@@ -1,0 +1,216 @@
+#include "io/config/sweep_config.hpp"
+
+#include <glob.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "io/config/toml_fields.hpp"
+#include "io/errors.hpp"
+#include "io/hash/sha256.hpp"
+
+namespace seasweep::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> expand(const std::string& pattern) {
+  glob_t g{};
+  std::vector<std::string> out;
+  if (::glob(pattern.c_str(), GLOB_NOSORT, nullptr, &g) == 0) {
+    for (std::size_t i = 0; i < g.gl_pathc; ++i) out.emplace_back(g.gl_pathv[i]);
+  }
+  ::globfree(&g);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// A list of numbers, or a range table {start, stop, step} or {start, stop, count} (stop included).
+std::vector<double> read_axis(TomlTable& t, const std::string& key, bool positive) {
+  std::vector<double> v;
+  if (t.holds_table(key)) {
+    auto r = t.table(key, true);
+    const auto start = r->number("start", true), stop = r->number("stop", true);
+    const auto step = r->number("step", false);
+    const auto count = r->integer("count", false);
+    r->reject_unknown_keys();
+    if (!start || !stop) return v;
+    if (step.has_value() == count.has_value()) {
+      r->problem("step", "give exactly one of step and count");
+    } else if (step) {
+      if (!(*step > 0.0) || !(*stop >= *start)) {
+        r->problem("step", "expected step > 0 and stop >= start");
+      } else {
+        const long n = std::lround(std::floor((*stop - *start) / *step + 1e-9)) + 1;
+        for (long i = 0; i < n; ++i) v.push_back(*start + static_cast<double>(i) * *step);
+      }
+    } else if (*count < 1 || (*count == 1 && *stop != *start)) {
+      r->problem("count", "expected count >= 2 (or 1 with stop = start)");
+    } else {
+      for (long long i = 0; i < *count; ++i) v.push_back(*count == 1 ? *start : *start + (*stop - *start) * i / (*count - 1));
+    }
+  } else {
+    v = t.numbers(key, true).value_or(std::vector<double>{});
+    if (v.empty() && t.numbers(key, false)) t.problem(key, "is empty; expected at least one value");
+  }
+  std::set<double> seen;
+  for (double x : v) {
+    if (positive && !(x > 0.0)) t.problem(key, "found " + toml_number(x) + "; expected values > 0");
+    if (!seen.insert(x).second) t.problem(key, "repeats " + toml_number(x) + "; expected distinct values");
+  }
+  return v;
+}
+
+const char* treatment_name(engine::IrregularFrequencyTreatment t) {
+  switch (t) {
+    case engine::IrregularFrequencyTreatment::lid: return "lid";
+    case engine::IrregularFrequencyTreatment::interpolate: return "interpolate";
+    case engine::IrregularFrequencyTreatment::none: return "none";
+  }
+  return "lid";
+}
+
+void check_hull_outputs(const SweepConfig& c, TomlProblems& problems) {
+  std::map<std::string, std::string> names;
+  for (const SweepHull& h : c.hulls) {
+    if (auto [it, fresh] = names.emplace(h.name, h.file); !fresh) {
+      problems.add("hull name '" + h.name + "' appears twice (" + it->second + " and " + h.file +
+                   "); hull names must be unique in a sweep (rename a file or a TOML `name`)");
+    }
+    if (c.outputs.loads && std::holds_alternative<engine::WholeShipMass>(h.ship.model.mass)) {
+      problems.add(h.file + ": hull '" + h.name + "': outputs.loads needs sectional mass data (Data Card Sets 10-14, IT = 0; "
+                   "[mass] kind = \"sectional\" in TOML); this hull has whole-ship mass only (Data Card Set 9)");
+    }
+    if (c.outputs.pressures && h.ship.model.options.pressure_sections.empty()) {
+      problems.add(h.file + ": hull '" + h.name + "': outputs.pressures needs the sections to evaluate (Data Card Set 29 STPR; "
+                   "options.pressure_sections in TOML); none are given");
+    }
+  }
+}
+
+}  // namespace
+
+SweepConfig read_sweep_config(const std::string& path) {
+  SweepConfig c;
+  c.path = path;
+  c.text = read_text_file(path);
+  c.sha256 = sha256_hex(c.text);
+  const toml::table doc = parse_toml_text(c.text, path);
+  TomlProblems problems(path);
+  TomlTable root(doc, "", problems);
+  const fs::path folder = fs::path(path).parent_path();
+  auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (folder / p).lexically_normal().string(); };
+
+  std::vector<std::string> hull_patterns;
+  std::optional<double> density;
+  if (auto s = root.table("sweep", true)) {
+    c.name = s->string("name", false).value_or(fs::path(path).stem().string());
+    hull_patterns = s->strings("hulls", false).value_or(std::vector<std::string>{});
+    if (hull_patterns.empty()) s->problem("hulls", "missing or empty; expected the hull files (decks or TOML, globs allowed)");
+    c.store = resolve(s->string("store", false).value_or(c.name + ".h5"));
+    density = s->number("water_density_kg_m3", false);
+    if (density && !(*density > 0.0)) s->problem("water_density_kg_m3", "expected a density > 0");
+    s->reject_unknown_keys();
+  }
+  if (auto m = root.table("conditions", true)) {
+    c.matrix.headings_deg = read_axis(*m, "headings_deg", false);
+    c.matrix.froude_numbers = read_axis(*m, "froude_numbers", false);
+    for (double fn : c.matrix.froude_numbers) {
+      if (fn < 0.0) m->problem("froude_numbers", "found " + toml_number(fn) + "; expected Froude numbers >= 0");
+    }
+    c.matrix.wave_steepness = read_axis(*m, "wave_steepness", true);
+    c.matrix.wavelength_ratios = read_axis(*m, "wavelength_ratios", true);
+    m->reject_unknown_keys();
+  }
+  if (auto o = root.table("outputs", false)) {
+    c.outputs.motions = o->boolean("motions", false).value_or(true);
+    c.outputs.loads = o->boolean("loads", false).value_or(false);
+    c.outputs.pressures = o->boolean("pressures", false).value_or(false);
+    c.outputs.coefficients = o->boolean("coefficients", false).value_or(false);
+    if (!c.outputs.motions) o->problem("motions", "motions are always computed and stored; remove the key or set it to true");
+    o->reject_unknown_keys();
+  }
+  if (auto n = root.table("numerics", false)) {
+    if (auto p = n->integer("panels_per_segment", false)) {
+      if (*p < 0 || *p > 64) n->problem("panels_per_segment", "expected 0 (automatic) to 64");
+      c.section_options.panels_per_segment = static_cast<int>(*p);
+    }
+    if (auto f = n->integer("frequency_count", false)) {
+      if (*f < 4) n->problem("frequency_count", "expected at least 4 grid frequencies");
+      c.frequency_count = static_cast<int>(*f);
+    }
+    if (auto irr = n->string("irregular_frequencies", false)) {
+      for (auto t : {engine::IrregularFrequencyTreatment::lid, engine::IrregularFrequencyTreatment::interpolate,
+                     engine::IrregularFrequencyTreatment::none}) {
+        if (*irr == treatment_name(t)) c.irregular = t;
+      }
+      if (!c.irregular) n->problem("irregular_frequencies", "found '" + *irr + "'; expected \"lid\", \"interpolate\" or \"none\"");
+    }
+    if (auto low = n->number("low_encounter_frequency", false)) {
+      if (!(*low > 0.0)) n->problem("low_encounter_frequency", "expected a threshold > 0 (nondimensional omega_e sqrt(L/g))");
+      c.solve_options.low_encounter_frequency = *low;
+    }
+    n->reject_unknown_keys();
+  }
+  root.reject_unknown_keys();
+
+  for (const std::string& pattern : hull_patterns) {
+    const std::vector<std::string> files = expand(resolve(pattern));
+    if (files.empty()) problems.add("sweep.hulls: '" + pattern + "' matches no file (paths are relative to " +
+                                    (folder.empty() ? std::string(".") : folder.string()) + ")");
+    for (const std::string& f : files) {
+      try {
+        const std::string hash = sha256_file(f);
+        for (LoadedShip& s : load_hull_file(f, density)) c.hulls.push_back({s.model.hull.name(), f, hash, std::move(s)});
+      } catch (const std::exception& e) {
+        problems.add(std::string("hull file: ") + e.what());
+      }
+    }
+  }
+  check_hull_outputs(c, problems);
+  problems.throw_if_any();
+  return c;
+}
+
+SweepConfig single_file_config(const std::string& hull_file, std::optional<double> water_density) {
+  SweepConfig c;
+  c.path = hull_file;
+  c.text = read_text_file(hull_file);
+  c.sha256 = sha256_hex(c.text);
+  c.name = fs::path(hull_file).stem().string();
+  const std::string hash = c.sha256;
+  for (LoadedShip& s : load_hull_file(hull_file, water_density)) c.hulls.push_back({s.model.hull.name(), hull_file, hash, std::move(s)});
+  TomlProblems problems(hull_file);
+  for (const SweepHull& h : c.hulls) {
+    const engine::ConditionMatrix& m = h.ship.model.conditions;
+    if (m.headings_deg.empty() || m.froude_numbers.empty() || m.wave_steepness.empty() || m.wavelength_ratios.empty()) {
+      problems.add(h.name + ": no conditions to run; the file lacks headings, Froude numbers, wave steepnesses or wavelength "
+                   "ratios (Data Card Sets 16-20; [conditions] in TOML)");
+    } else if (&h == &c.hulls.front()) {
+      c.matrix = m;
+    } else if (!(m == c.matrix)) {
+      problems.add(h.name + ": its conditions differ from the first ship's; one store holds one condition matrix, so run "
+                   "such ships from a sweep config or from separate files");
+    }
+  }
+  check_hull_outputs(c, problems);
+  problems.throw_if_any();
+  c.store = (fs::path(hull_file).parent_path() / (c.name + ".h5")).string();
+  return c;
+}
+
+std::vector<engine::ShipModel> sweep_ships(const SweepConfig& c) {
+  std::vector<engine::ShipModel> ships;
+  for (const SweepHull& h : c.hulls) {
+    engine::ShipModel m = h.ship.model;
+    if (c.frequency_count) m.options.frequency_grid.count = c.frequency_count;
+    if (c.irregular) m.options.irregular_frequencies = *c.irregular;
+    ships.push_back(std::move(m));
+  }
+  return ships;
+}
+
+}  // namespace seasweep::io
