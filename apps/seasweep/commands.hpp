@@ -16,5 +16,10 @@ void add_hydrostatics_command(CLI::App& app);
 void add_convert_command(CLI::App& app);
 void add_section_command(CLI::App& app);
 void add_run_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
+
+struct SweepCliOptions;
+// The options `sweep` and `run` share: threads, resume, force, overwrite, shard, verbosity.
+void add_sweep_options(CLI::App* cmd, SweepCliOptions& options);
 
 }  // namespace seasweep::apps

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   apps::add_convert_command(app);
   apps::add_section_command(app);
   apps::add_run_command(app);
+  apps::add_sweep_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

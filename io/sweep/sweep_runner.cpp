@@ -1,0 +1,143 @@
+#include "io/sweep/sweep_runner.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "engine/hull/hydrostatics.hpp"
+#include "io/errors.hpp"
+#include "io/store/writer.hpp"
+
+namespace seasweep::io {
+namespace {
+
+// The store first, then the observer: an observer never sees a result the store did not commit.
+class TeeSink : public engine::ResultSink {
+ public:
+  TeeSink(engine::ResultSink* first, engine::ResultSink* second) : first_(first), second_(second) {}
+  void write(std::size_t hull, const engine::ConditionResult& r) override {
+    if (first_) first_->write(hull, r);
+    if (second_) second_->write(hull, r);
+  }
+
+ private:
+  engine::ResultSink* first_;
+  engine::ResultSink* second_;
+};
+
+std::optional<long> env_number(const char* name) {
+  const char* v = std::getenv(name);
+  if (!v || !*v) return std::nullopt;
+  char* end = nullptr;
+  const long n = std::strtol(v, &end, 10);
+  if (*end != '\0') throw ConfigError(std::string("environment variable ") + name + " = '" + v + "': expected an integer");
+  return n;
+}
+
+}  // namespace
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used_k = 0, used_n = 0;
+    const long k = std::stol(text.substr(0, slash), &used_k), n = std::stol(text.substr(slash + 1), &used_n);
+    if (used_k != slash || used_n != text.size() - slash - 1 || n < 1 || k < 1 || k > n) throw std::invalid_argument("range");
+    return {static_cast<std::size_t>(k - 1), static_cast<std::size_t>(n)};
+  } catch (const std::logic_error&) {
+    throw ConfigError("--shard '" + text + "': expected K/N with 1 <= K <= N, e.g. --shard 2/3");
+  }
+}
+
+std::optional<Shard> shard_from_slurm_environment() {
+  const auto id = env_number("SLURM_ARRAY_TASK_ID"), count = env_number("SLURM_ARRAY_TASK_COUNT");
+  if (!id || !count) return std::nullopt;
+  const long first = env_number("SLURM_ARRAY_TASK_MIN").value_or(0);
+  const long k = *id - first;
+  if (*count < 1 || k < 0 || k >= *count) {
+    throw ConfigError("SLURM_ARRAY_TASK_ID = " + std::to_string(*id) + " with SLURM_ARRAY_TASK_MIN = " + std::to_string(first) +
+                      " and SLURM_ARRAY_TASK_COUNT = " + std::to_string(*count) + " does not name a shard; use a contiguous --array range");
+  }
+  return Shard{static_cast<std::size_t>(k), static_cast<std::size_t>(*count)};
+}
+
+StoreSpec store_spec(const SweepConfig& config, const std::vector<engine::ShipModel>& ships) {
+  StoreSpec spec;
+  spec.config_text = config.text;
+  spec.config_sha256 = config.sha256;
+  spec.seasweep_version = SEASWEEP_VERSION;
+  spec.headings_deg = config.matrix.headings_deg;
+  spec.froude_numbers = config.matrix.froude_numbers;
+  spec.wave_steepness = config.matrix.wave_steepness;
+  spec.wavelength_ratios = config.matrix.wavelength_ratios;
+  spec.loads = config.outputs.loads;
+  spec.pressures = config.outputs.pressures;
+  for (std::size_t i = 0; i < ships.size(); ++i) {
+    const engine::ShipModel& m = ships[i];
+    const engine::Hydrostatics hs = engine::compute_hydrostatics(m.hull, m.mass);
+    spec.hulls.push_back(make_hull_info(config.hulls[i].name, m.title, config.hulls[i].file, config.hulls[i].file_sha256, m.hull, hs));
+  }
+  if (!ships.empty()) {
+    spec.gravity = ships.front().hull.gravity();
+    spec.water_density = ships.front().hull.water_density();
+  }
+  return spec;
+}
+
+SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& request) {
+  const std::vector<engine::ShipModel> ships = sweep_ships(config);
+  SweepOutcome outcome;
+  outcome.store = request.store;
+
+  std::optional<StoreWriter> writer;
+  if (request.store.empty()) {
+    // No store: every condition of the slice is computed and only observed.
+  } else if (request.resume && std::filesystem::exists(request.store)) {
+    ResumeExpectation expected;
+    expected.config_sha256 = config.sha256;
+    for (const SweepHull& h : config.hulls) expected.hull_sha256.emplace_back(h.name, h.file_sha256);
+    expected.force = request.force;
+    writer.emplace(StoreWriter::resume(request.store, expected));
+    outcome.notes = writer->forced_mismatches();
+    const StoreSpec& stored = writer->spec();
+    bool same_layout = stored.headings_deg == config.matrix.headings_deg && stored.froude_numbers == config.matrix.froude_numbers &&
+                       stored.wave_steepness == config.matrix.wave_steepness &&
+                       stored.wavelength_ratios == config.matrix.wavelength_ratios && stored.hulls.size() == config.hulls.size();
+    for (std::size_t i = 0; same_layout && i < config.hulls.size(); ++i) same_layout = stored.hulls[i].name == config.hulls[i].name;
+    if (!same_layout) {
+      throw StoreError(request.store, "", "the config's hulls or condition axes differ from the store's, so its conditions cannot be "
+                                          "resumed even with --force; start a new store (another --out, or delete this one)");
+    }
+  } else {
+    if (request.resume) outcome.notes.push_back("no store at " + request.store + " to resume: starting a new one");
+    writer.emplace(StoreWriter::create(request.store, store_spec(config, ships), request.overwrite));
+  }
+
+  engine::SweepPlan plan;
+  for (const engine::ShipModel& s : ships) plan.hulls.push_back(&s);
+  plan.matrix = config.matrix;
+  plan.section_options = config.section_options;
+  plan.solve_options = config.solve_options;
+  const engine::ConditionGrid grid = plan.grid();
+  outcome.total_conditions = grid.size();
+  const std::vector<std::uint8_t> done = writer ? writer->done() : std::vector<std::uint8_t>(grid.size(), 0);
+  for (std::size_t id = 0; id < grid.size(); ++id) {
+    if (request.shard && id % request.shard->count != request.shard->index) continue;
+    ++outcome.shard_conditions;
+    if (done[id]) {
+      ++outcome.already_done;
+      continue;
+    }
+    plan.conditions.push_back(id);
+  }
+
+  engine::SweepControl control;
+  control.threads = request.threads;
+  control.stop_requested = request.stop;
+  control.progress = request.progress;
+  TeeSink sink(writer ? &*writer : nullptr, request.observer);
+  outcome.summary = engine::run_sweep(plan, sink, control);
+  if (writer) writer->close();
+  return outcome;
+}
+
+}  // namespace seasweep::io
