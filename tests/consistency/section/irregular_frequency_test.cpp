@@ -1,11 +1,12 @@
 // Irregular frequencies of the B/T = 2 rectangle: the unremedied spike, the lid, SMP's interpolation.
+#include "engine/section/irregular_frequency.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "engine/section/close_fit.hpp"
 #include "engine/section/frequency_grid.hpp"
-#include "engine/section/irregular_frequency.hpp"
 #include "engine/section/section_table.hpp"
 #include "engine/section/standard_shapes.hpp"
 
@@ -31,9 +32,12 @@ Spike scan(double from, double to, bool symmetric) {
   Spike spike;
   double worst = 0.0, worst_condition = 0.0;
   for (double kb = from; kb <= to; kb += 0.002) {
-    const SectionSolution a = solve_section(rectangle_contour(kBeam, kDraft), SectionKind::surface_piercing, omega_of(kb), kRho, kG, none);
-    const SectionSolution b = solve_section(rectangle_contour(kBeam, kDraft), SectionKind::surface_piercing, omega_of(kb), kRho, kG, lid);
-    const double deviation = symmetric ? std::abs(a.coefficients.a33 - b.coefficients.a33) : std::abs(a.coefficients.a22 - b.coefficients.a22);
+    const SectionSolution a = solve_section(rectangle_contour(kBeam, kDraft), SectionKind::surface_piercing,
+                                            omega_of(kb), kRho, kG, none);
+    const SectionSolution b = solve_section(rectangle_contour(kBeam, kDraft), SectionKind::surface_piercing,
+                                            omega_of(kb), kRho, kG, lid);
+    const double deviation = symmetric ? std::abs(a.coefficients.a33 - b.coefficients.a33)
+                                       : std::abs(a.coefficients.a22 - b.coefficients.a22);
     const double condition = symmetric ? a.condition_symmetric : a.condition_antisymmetric;
     if (deviation > worst) worst = deviation, spike.deviation_at = kb;
     if (condition > worst_condition) worst_condition = condition, spike.condition_at = kb;
@@ -58,6 +62,22 @@ TEST(IrregularFrequency, SpoilsSwayWithoutRemedyAtTheSecondRectangleFormulaFrequ
   EXPECT_NEAR(spike.condition_at, expected, kLocationTolerance * expected);
 }
 
+TEST(IrregularFrequency, SpoilsTheSemicircleAtTheOwnComputedInteriorEigenvalue) {
+  // semicircle_irregular_frequencies_own_computation.csv (Rayleigh-Ritz of the interior problem):
+  // KR = 1.81816 for heave. Own computation, so a consistency check, not an authority.
+  constexpr double kRitzHeaveKr = 1.81816;
+  CloseFitOptions none;
+  none.irregular = IrregularFrequencyMode::none;
+  double worst = 0.0, at = 0.0;
+  for (double kr = 1.76; kr <= 1.88; kr += 0.002) {
+    const double c = solve_section(semicircle_contour(1.0, 32), SectionKind::surface_piercing,
+                                   std::sqrt(kr * kG), kRho, kG, none)
+                         .condition_symmetric;
+    if (c > worst) worst = c, at = kr;
+  }
+  EXPECT_NEAR(at, kRitzHeaveKr, kLocationTolerance * kRitzHeaveKr);
+}
+
 TEST(IrregularFrequency, LeavesTheLidSolutionSmoothAcrossTheBand) {
   // Second differences on a step of 0.01 in Kb: a smooth curve with a'' = O(1) gives ~1e-4 (measured
   // 2e-5 with the lid); the unremedied spike gives 8e-2.
@@ -67,7 +87,9 @@ TEST(IrregularFrequency, LeavesTheLidSolutionSmoothAcrossTheBand) {
   const double scale = kRho * kBeam * kDraft;
   std::vector<double> a33, b33;
   for (double kb = 1.50; kb <= 1.95; kb += 0.01) {
-    const SectionCoefficients c = solve_section(rectangle_contour(kBeam, kDraft), SectionKind::surface_piercing, omega_of(kb), kRho, kG, lid).coefficients;
+    const SectionCoefficients c = solve_section(rectangle_contour(kBeam, kDraft),
+                                                SectionKind::surface_piercing, omega_of(kb), kRho, kG, lid)
+                                      .coefficients;
     a33.push_back(c.a33 / scale);
     b33.push_back(c.b33 / scale);
   }
@@ -96,7 +118,9 @@ TEST(IrregularFrequency, InterpolationAcrossTheBandStaysCloseToTheLidSolution) {
   lid.lid.omega_max = input.omegas.back();
   const auto compare = [&](double from, double to, bool heave) {
     for (double kb = from; kb <= to; kb += 0.05) {
-      const SectionCoefficients expected = solve_section(input.contours[0], SectionKind::surface_piercing, omega_of(kb), kRho, kG, lid).coefficients;
+      const SectionCoefficients expected =
+          solve_section(input.contours[0], SectionKind::surface_piercing, omega_of(kb), kRho, kG, lid)
+              .coefficients;
       const SectionCoefficients got = table.coefficients(0, omega_of(kb));
       if (heave) {
         EXPECT_NEAR(got.a33, expected.a33, kInterpolationTolerance * expected.a33) << "Kb " << kb;

@@ -56,12 +56,14 @@ TEST(SectionTableInterpolation, MatchesDirectSolvesBetweenGridFrequencies) {
     for (std::size_t f = 0; f + 1 < input.omegas.size(); f += 3) {
       const double omega = std::sqrt(input.omegas[f] * input.omegas[f + 1]);
       if (omega * omega * half_beam / kG > 4.0) break;
-      const SectionSolution exact = solve_section(input.contours[s], SectionKind::surface_piercing, omega, kRho, kG, direct);
+      const SectionSolution exact =
+          solve_section(input.contours[s], SectionKind::surface_piercing, omega, kRho, kG, direct);
       const SectionState got = table.at(s, omega);
       const SectionCoefficients& e = exact.coefficients;
       const SectionCoefficients& c = got.coefficients;
-      for (auto [v, ref, sc] : {std::tuple{c.a33, e.a33, scale.a33}, std::tuple{c.b33, e.b33, scale.b33}, std::tuple{c.a22, e.a22, scale.a22},
-                                std::tuple{c.b22, e.b22, scale.b22}, std::tuple{c.a44, e.a44, scale.a44}, std::tuple{c.b44, e.b44, scale.b44}}) {
+      for (auto [v, ref, sc] : {std::tuple{c.a33, e.a33, scale.a33}, std::tuple{c.b33, e.b33, scale.b33},
+                                std::tuple{c.a22, e.a22, scale.a22}, std::tuple{c.b22, e.b22, scale.b22},
+                                std::tuple{c.a44, e.a44, scale.a44}, std::tuple{c.b44, e.b44, scale.b44}}) {
         EXPECT_NEAR(v, ref, kInterpolationTolerance * sc) << "section " << s << " omega " << omega;
         worst = std::max(worst, std::abs(v - ref) / sc);
       }
@@ -70,10 +72,12 @@ TEST(SectionTableInterpolation, MatchesDirectSolvesBetweenGridFrequencies) {
       for (std::size_t k = 0; k < input.contours[s].size(); ++k) {
         const ModePotentials p = exact.potential_at(input.contours[s][k]);
         EXPECT_LT(std::abs(got.offset_potentials[k].heave - p.heave), kInterpolationTolerance * heave_scale);
-        worst_potential = std::max(worst_potential, std::abs(got.offset_potentials[k].heave - p.heave) / heave_scale);
+        worst_potential =
+            std::max(worst_potential, std::abs(got.offset_potentials[k].heave - p.heave) / heave_scale);
       }
     }
-    std::printf("section %zu: worst coefficient error %.2e, worst heave potential error %.2e (of scale)\n", s, worst, worst_potential);
+    std::printf("section %zu: worst coefficient error %.2e, worst heave potential error %.2e (of scale)\n", s,
+                worst, worst_potential);
   }
 }
 

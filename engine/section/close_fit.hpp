@@ -1,0 +1,93 @@
+#pragma once
+// Frank close-fit solver for the 2-D radiation problems of one section: heave (symmetric), sway
+// and roll (antisymmetric, one factorisation, two right-hand sides) (frank-close-fit.md §4-§6).
+#include <Eigen/Core>
+#include <array>
+#include <complex>
+#include <vector>
+
+#include "engine/hull/geometry.hpp"
+#include "engine/section/green_function.hpp"
+#include "engine/section/irregular_frequency.hpp"
+#include "engine/section/panel_geometry.hpp"
+#include "engine/section/section_coefficients.hpp"
+
+namespace seasweep::engine {
+
+// With panels_per_segment = 0 each offset segment is split into
+// ceil(kDefaultMinimumPanels / segments) panels, so an 8-segment SMP section gets 4 panels per
+// segment and a 32-segment one gets 1. Chosen from the convergence study in
+// docs/validation-section.md (a33, b33, a22, b22 within 1 % of the converged polygon value).
+inline constexpr int kDefaultMinimumPanels = 48;
+
+struct LidOptions {
+  // Highest frequency the lid must serve (rad/s); <= 0 means the frequency of the solve itself.
+  double omega_max = 0.0;
+  // Lid depth below the waterline (m); > 0 fixes it, 0 uses half of
+  // automatic_lid_depth(2b, omega_max, g), capped at max_depth_fraction * draft.
+  double depth = 0.0;
+  double max_depth_fraction = 0.25;
+  // Number of lid panels; 0: panels of about twice the mean hull panel length (at most twice the
+  // lid depth), between kMinimumLidPanels and 64.
+  int panels = 0;
+};
+inline constexpr int kMinimumLidPanels = 4;
+
+struct CloseFitOptions {
+  int panels_per_segment = 0;                   // 0: automatic (kDefaultMinimumPanels)
+  PanelSpacing spacing = PanelSpacing::cosine;  // docs/validation-section.md: halves the error at 48 panels
+  // lid: interior lid; none and interpolate: no lid (interpolate is applied by the SectionTable).
+  IrregularFrequencyMode irregular = IrregularFrequencyMode::lid;
+  LidOptions lid;
+  int gauss_points = 4;  // per sub-panel for the bounded wave remainder (frank-close-fit.md §4)
+};
+
+// Number of panels per offset segment that `options` gives for `contour`.
+int effective_panels_per_segment(const HalfContour& contour, const CloseFitOptions& options);
+
+// Radiation potentials per unit velocity at one point, modes 2 (sway), 3 (heave), 4 (roll about O).
+struct ModePotentials {
+  std::complex<double> sway;
+  std::complex<double> heave;
+  std::complex<double> roll;
+};
+
+struct SectionSolution {
+  double omega = 0.0;                // encounter frequency (rad/s); +infinity for the high-frequency limit
+  double wavenumber = 0.0;           // K = omega^2/g (rad/m)
+  SectionCoefficients coefficients;  // roll about O
+
+  std::vector<Panel> panels;  // starboard hull panels (the port half is the mirror image)
+  std::vector<Panel> lid;     // interior lid panels, empty without a lid
+  double lid_depth = 0.0;     // m; 0 without a lid
+  // psi_k at the hull panel midpoints (per unit velocity, frank-close-fit.md §5); port values are
+  // psi_k(M m) = eps psi_k(m), eps = +1 heave, -1 sway and roll.
+  Eigen::VectorXcd psi_sway, psi_heave, psi_roll;
+  // Source strengths on hull panels followed by lid panels.
+  Eigen::VectorXcd sigma_sway, sigma_heave, sigma_roll;
+  // Complex radiated wave amplitude at y -> +infinity per unit motion amplitude, (omega^2/g) Q_k.
+  std::complex<double> wave_sway, wave_heave, wave_roll;
+  // Estimated 1-norm condition numbers of the symmetric and antisymmetric systems (Eigen rcond).
+  double condition_symmetric = 1.0;
+  double condition_antisymmetric = 1.0;
+  GaussRule rule;
+
+  double condition() const {
+    return condition_symmetric > condition_antisymmetric ? condition_symmetric : condition_antisymmetric;
+  }
+  double wave_ratio_heave() const { return std::abs(wave_heave); }
+  double wave_ratio_sway() const { return std::abs(wave_sway); }
+  // Potentials per unit velocity at any point in the fluid or on the contour, from the source
+  // strengths (used for pressures at offset points). Thread-safe.
+  ModePotentials potential_at(Point2 point) const;
+};
+
+// Solves the three radiation problems of one section at encounter frequency omega (rad/s).
+// omega must be > 0 (finite) or +infinity (high-frequency limit, G = ln r1 - ln r3, b = 0).
+// As omega -> 0 the results stay finite: a22, a44 tend to their rigid-wall values, a33 grows like
+// ln(1/omega) (the physical heave limit), the damping tends to zero. omega = 0 throws ModelError.
+// Throws ModelError for an invalid contour or options. Thread-safe.
+SectionSolution solve_section(const HalfContour& contour, SectionKind kind, double omega, double density,
+                              double gravity, const CloseFitOptions& options = {});
+
+}  // namespace seasweep::engine

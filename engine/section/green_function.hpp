@@ -1,0 +1,62 @@
+#pragma once
+// Deep-water pulsating-source Green function in E1 form and its integrals over straight panels
+// (frank-close-fit.md §2 and §4). Time factor e^{i omega t}, z up, source normalisation G ~ ln r.
+#include <complex>
+#include <vector>
+
+#include "engine/hull/geometry.hpp"
+#include "engine/section/panel_geometry.hpp"
+
+namespace seasweep::engine {
+
+// Gauss-Legendre nodes and weights on [-1, 1].
+struct GaussRule {
+  std::vector<double> nodes;
+  std::vector<double> weights;
+};
+GaussRule gauss_legendre(int points);
+
+// G(p; q) = ln(r1/r3) - 2 Re[e^{-Z} E1(-Z)] + 2 pi i e^{-conj Z}, Z = V - iX, with X = K|y-eta|,
+// V = -K(z+zeta) (frank-close-fit.md §2, boxed form). K = omega^2/g > 0, source q below z = 0.
+std::complex<double> green_function(double wavenumber, Point2 field, Point2 source);
+
+// The bounded remainder R = G - ln r1 - ln r3 = 2 ln K - 2 H(Z) + 2 pi i e^{-conj Z} and its
+// gradient with respect to the field point (frank-close-fit.md §2; the 1/Z terms of the
+// gradient cancel against the gradient of -2 ln r3 exactly).
+struct WaveRemainder {
+  std::complex<double> value;
+  std::complex<double> dy;
+  std::complex<double> dz;
+};
+WaveRemainder wave_remainder(double wavenumber, Point2 field, Point2 source);
+
+// Integral over the panel of ln|p - q| ds and its gradient with respect to p (frank-close-fit.md §4).
+// With `principal_value` the normal component of the gradient (the +-pi jump on the panel) is
+// left out; it is used for the self term, where the jump is the 1/2 sigma of the matrix diagonal.
+struct LogIntegral {
+  double value = 0.0;
+  double dy = 0.0;
+  double dz = 0.0;
+};
+LogIntegral log_segment_integral(const Panel& panel, Point2 field, bool principal_value = false);
+
+// Integral over one source panel of G(p; q) ds_q and its gradient with respect to p: logarithms
+// analytic, the bounded remainder by Gauss-Legendre (the panel is split so that K * sub-length <= 1).
+// wavenumber = +infinity gives the high-frequency limit G = ln r1 - ln r3.
+struct SourceIntegral {
+  std::complex<double> value;
+  std::complex<double> dy;
+  std::complex<double> dz;
+};
+SourceIntegral source_panel_integral(const Panel& panel, Point2 field, double wavenumber,
+                                     const GaussRule& rule, bool self_term = false);
+
+// Same, value only (used to evaluate potentials at arbitrary points).
+std::complex<double> source_panel_potential(const Panel& panel, Point2 field, double wavenumber,
+                                            const GaussRule& rule);
+
+// Far-field integral of the panel, int e^{K zeta} e^{i K eta} ds (exact for a straight panel);
+// the mirror panel gives the complex conjugate of the eta phase (frank-close-fit.md §5).
+std::complex<double> far_field_integral(const Panel& panel, double wavenumber, double eta_sign);
+
+}  // namespace seasweep::engine

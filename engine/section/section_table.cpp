@@ -1,0 +1,240 @@
+#include "engine/section/section_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "engine/errors.hpp"
+#include "engine/section/irregular_frequency.hpp"
+#include "engine/section/pchip.hpp"
+
+namespace seasweep::engine {
+namespace {
+
+// Packed column layout of one section's interpolation table: 10 coefficients, 3 complex wave
+// amplitudes, then the complex potentials per mode at the panels and at the offsets.
+constexpr Eigen::Index kCoefficientColumns = 10;
+constexpr Eigen::Index kWaveColumns = 6;
+
+Eigen::Index column_count(std::size_t panels, std::size_t offsets) {
+  return kCoefficientColumns + kWaveColumns + 6 * static_cast<Eigen::Index>(panels + offsets);
+}
+
+// Which symmetry a column belongs to: true = heave (symmetric problem).
+std::vector<bool> symmetric_columns(std::size_t panels, std::size_t offsets) {
+  std::vector<bool> out(static_cast<std::size_t>(column_count(panels, offsets)), false);
+  out[1] = out[6] = true;    // a33, b33
+  out[12] = out[13] = true;  // wave_heave
+  const std::size_t np = panels, no = offsets;
+  const std::size_t base = kCoefficientColumns + kWaveColumns;
+  for (std::size_t i = 0; i < np; ++i) out[base + 2 * np + 2 * i] = out[base + 2 * np + 2 * i + 1] = true;
+  const std::size_t obase = base + 6 * np;
+  for (std::size_t i = 0; i < no; ++i) out[obase + 6 * i + 2] = out[obase + 6 * i + 3] = true;
+  return out;
+}
+
+Eigen::RowVectorXd pack(const SectionCell& cell, Eigen::Index columns) {
+  Eigen::RowVectorXd row(columns);
+  const SectionSolution& s = cell.solution;
+  const SectionCoefficients& c = s.coefficients;
+  const double coefficients[kCoefficientColumns] = {c.a22, c.a33, c.a44, c.a24, c.a42,
+                                                    c.b22, c.b33, c.b44, c.b24, c.b42};
+  Eigen::Index k = 0;
+  for (double v : coefficients) row[k++] = v;
+  for (std::complex<double> v : {s.wave_sway, s.wave_heave, s.wave_roll})
+    row[k++] = v.real(), row[k++] = v.imag();
+  for (const Eigen::VectorXcd* psi : {&s.psi_sway, &s.psi_heave, &s.psi_roll}) {
+    for (Eigen::Index i = 0; i < psi->size(); ++i) row[k++] = (*psi)[i].real(), row[k++] = (*psi)[i].imag();
+  }
+  for (const ModePotentials& p : cell.offset_potentials) {
+    for (std::complex<double> v : {p.sway, p.heave, p.roll}) row[k++] = v.real(), row[k++] = v.imag();
+  }
+  return row;
+}
+
+SectionState unpack(const Eigen::RowVectorXd& row, double omega, std::size_t panels, std::size_t offsets) {
+  SectionState out;
+  out.omega = omega;
+  Eigen::Index k = 0;
+  SectionCoefficients& c = out.coefficients;
+  for (double* v : {&c.a22, &c.a33, &c.a44, &c.a24, &c.a42, &c.b22, &c.b33, &c.b44, &c.b24, &c.b42})
+    *v = row[k++];
+  for (std::complex<double>* v : {&out.wave_sway, &out.wave_heave, &out.wave_roll})
+    *v = {row[k], row[k + 1]}, k += 2;
+  for (Eigen::VectorXcd* psi : {&out.psi_sway, &out.psi_heave, &out.psi_roll}) {
+    psi->resize(static_cast<Eigen::Index>(panels));
+    for (Eigen::Index i = 0; i < psi->size(); ++i) (*psi)[i] = {row[k], row[k + 1]}, k += 2;
+  }
+  out.offset_potentials.resize(offsets);
+  for (ModePotentials& p : out.offset_potentials) {
+    for (std::complex<double>* v : {&p.sway, &p.heave, &p.roll}) *v = {row[k], row[k + 1]}, k += 2;
+  }
+  return out;
+}
+
+// Damping-like columns (b_jk and wave amplitudes) vanish at omega = 0 below the grid.
+bool vanishes_at_zero_frequency(Eigen::Index column) {
+  return (column >= 5 && column < kCoefficientColumns + kWaveColumns);
+}
+
+}  // namespace
+
+const SectionCell& SectionTable::cell(std::size_t section, std::size_t frequency) const {
+  return sections_.at(section).cells.at(frequency);
+}
+
+bool SectionTable::interpolated(std::size_t section, std::size_t frequency) const {
+  return sections_.at(section).interpolated.at(frequency);
+}
+
+SectionState SectionTable::at(std::size_t section, double omega) const {
+  const Section& s = sections_.at(section);
+  const double lo = omegas_.front();
+  const double hi = omegas_.back();
+  Eigen::RowVectorXd row;
+  if (!(omega > lo)) {  // includes omega <= 0 and NaN-free clamping below the grid
+    row = s.values.row(0);
+    const double scale = omega > 0.0 ? omega / lo : 0.0;
+    for (Eigen::Index k = 0; k < row.size(); ++k) {
+      if (vanishes_at_zero_frequency(k)) row[k] *= scale;
+    }
+  } else if (omega >= hi) {
+    row = s.values.row(s.values.rows() - 1);
+  } else {
+    const std::size_t i = pchip_interval(omegas_, omega);
+    const auto w = hermite_weights(omegas_[i], omegas_[i + 1], omega);
+    const Eigen::Index r = static_cast<Eigen::Index>(i);
+    row = w[0] * s.values.row(r) + w[1] * s.values.row(r + 1) + w[2] * s.slopes.row(r) +
+          w[3] * s.slopes.row(r + 1);
+  }
+  return unpack(row, omega, s.panels.size(), s.offsets);
+}
+
+SectionCoefficients SectionTable::coefficients(std::size_t section, double omega) const {
+  return at(section, omega).coefficients;
+}
+
+SectionTableBuilder::SectionTableBuilder(SectionTableInput input) : input_(std::move(input)) {
+  if (input_.contours.empty()) throw ModelError("sections", "the table needs at least one section");
+  if (input_.kinds.size() != input_.contours.size())
+    throw ModelError("section kinds", "need one kind per contour");
+  if (input_.omegas.size() < 2) throw ModelError("frequency grid", "needs at least 2 frequencies");
+  for (std::size_t i = 0; i < input_.omegas.size(); ++i) {
+    if (!(input_.omegas[i] > 0.0) || !std::isfinite(input_.omegas[i]) ||
+        (i > 0 && !(input_.omegas[i] > input_.omegas[i - 1]))) {
+      throw ModelError("frequency grid", "must be positive, finite and strictly increasing (entry " +
+                                             std::to_string(i + 1) + ")");
+    }
+  }
+  for (std::size_t i = 0; i < input_.contours.size(); ++i) {
+    try {
+      contour_particulars(input_.contours[i], input_.kinds[i]);
+    } catch (const ModelError& e) {
+      throw ModelError("section " + std::to_string(i + 1), e.what());
+    }
+  }
+  solve_options_ = input_.options;
+  if (solve_options_.irregular == IrregularFrequencyMode::lid && solve_options_.lid.omega_max <= 0.0) {
+    solve_options_.lid.omega_max = input_.omegas.back();
+  }
+  if (solve_options_.irregular == IrregularFrequencyMode::interpolate)
+    solve_options_.irregular = IrregularFrequencyMode::none;
+}
+
+SectionCell SectionTableBuilder::solve_cell(std::size_t section, std::size_t frequency) const {
+  SectionCell cell;
+  const HalfContour& contour = input_.contours.at(section);
+  cell.solution = solve_section(contour, input_.kinds.at(section), input_.omegas.at(frequency),
+                                input_.density, input_.gravity, solve_options_);
+  cell.offset_potentials.reserve(contour.size());
+  for (const Point2& p : contour) cell.offset_potentials.push_back(cell.solution.potential_at(p));
+  return cell;
+}
+
+SectionTable SectionTableBuilder::assemble(std::vector<SectionCell> cells) const {
+  const std::size_t ns = section_count();
+  const std::size_t nf = frequency_count();
+  if (cells.size() != ns * nf)
+    throw ModelError("section cells", "expected " + std::to_string(ns * nf) + " cells");
+  SectionTable table;
+  table.omegas_ = input_.omegas;
+  std::vector<double> wavenumbers(nf);
+  for (std::size_t f = 0; f < nf; ++f) wavenumbers[f] = input_.omegas[f] * input_.omegas[f] / input_.gravity;
+  for (std::size_t s = 0; s < ns; ++s) {
+    SectionTable::Section section;
+    section.cells.assign(std::make_move_iterator(cells.begin() + static_cast<std::ptrdiff_t>(s * nf)),
+                         std::make_move_iterator(cells.begin() + static_cast<std::ptrdiff_t>((s + 1) * nf)));
+    section.panels = section.cells.front().solution.panels;
+    section.offsets = section.cells.front().offset_potentials.size();
+    const Eigen::Index columns = column_count(section.panels.size(), section.offsets);
+    section.values.resize(static_cast<Eigen::Index>(nf), columns);
+    for (std::size_t f = 0; f < nf; ++f)
+      section.values.row(static_cast<Eigen::Index>(f)) = pack(section.cells[f], columns);
+    section.interpolated.assign(nf, false);
+
+    // SMP's remedy (frank-close-fit.md §6, remedy 1): drop the grid points inside each irregular
+    // band of the right symmetry and interpolate those columns from the regular neighbours.
+    const ContourParticulars particulars = contour_particulars(input_.contours[s], input_.kinds[s]);
+    if (input_.options.irregular == IrregularFrequencyMode::interpolate &&
+        input_.kinds[s] == SectionKind::surface_piercing) {
+      std::vector<double> cond_sym(nf), cond_anti(nf);
+      for (std::size_t f = 0; f < nf; ++f) {
+        cond_sym[f] = section.cells[f].solution.condition_symmetric;
+        cond_anti[f] = section.cells[f].solution.condition_antisymmetric;
+      }
+      const auto bands = irregular_bands(2.0 * particulars.waterline_half_beam, particulars.draft,
+                                         wavenumbers.back(), wavenumbers, cond_sym, cond_anti);
+      const std::vector<bool> heave_column = symmetric_columns(section.panels.size(), section.offsets);
+      for (bool symmetric : {true, false}) {
+        std::vector<bool> bad(nf, false);
+        for (const IrregularBand& band : bands) {
+          if (band.symmetric != symmetric) continue;
+          for (std::size_t f = 0; f < nf; ++f)
+            bad[f] = bad[f] || (wavenumbers[f] >= band.k_low && wavenumbers[f] <= band.k_high);
+        }
+        std::vector<double> good_x;
+        std::vector<Eigen::Index> good_rows;
+        for (std::size_t f = 0; f < nf; ++f) {
+          if (!bad[f]) good_x.push_back(input_.omegas[f]), good_rows.push_back(static_cast<Eigen::Index>(f));
+        }
+        if (good_x.size() < 2 || good_x.size() == nf) continue;
+        for (std::size_t f = 0; f < nf; ++f) section.interpolated[f] = section.interpolated[f] || bad[f];
+        for (Eigen::Index c = 0; c < columns; ++c) {
+          if (heave_column[static_cast<std::size_t>(c)] != symmetric) continue;
+          std::vector<double> y(good_x.size());
+          for (std::size_t g = 0; g < good_x.size(); ++g) y[g] = section.values(good_rows[g], c);
+          const std::vector<double> d = pchip_slopes(good_x, y);
+          for (std::size_t f = 0; f < nf; ++f) {
+            if (!bad[f]) continue;
+            const double t = std::clamp(input_.omegas[f], good_x.front(), good_x.back());
+            const std::size_t i = pchip_interval(good_x, t);
+            const auto w = hermite_weights(good_x[i], good_x[i + 1], t);
+            section.values(static_cast<Eigen::Index>(f), c) =
+                w[0] * y[i] + w[1] * y[i + 1] + w[2] * d[i] + w[3] * d[i + 1];
+          }
+        }
+      }
+    }
+    section.slopes.resize(static_cast<Eigen::Index>(nf), columns);
+    std::vector<double> y(nf);
+    for (Eigen::Index c = 0; c < columns; ++c) {
+      for (std::size_t f = 0; f < nf; ++f) y[f] = section.values(static_cast<Eigen::Index>(f), c);
+      const std::vector<double> d = pchip_slopes(input_.omegas, y);
+      for (std::size_t f = 0; f < nf; ++f) section.slopes(static_cast<Eigen::Index>(f), c) = d[f];
+    }
+    table.sections_.push_back(std::move(section));
+  }
+  return table;
+}
+
+SectionTable build_section_table(SectionTableInput input) {
+  const SectionTableBuilder builder(std::move(input));
+  std::vector<SectionCell> cells;
+  cells.reserve(builder.section_count() * builder.frequency_count());
+  for (std::size_t s = 0; s < builder.section_count(); ++s) {
+    for (std::size_t f = 0; f < builder.frequency_count(); ++f) cells.push_back(builder.solve_cell(s, f));
+  }
+  return builder.assemble(std::move(cells));
+}
+
+}  // namespace seasweep::engine

@@ -1,0 +1,90 @@
+#pragma once
+// Section hydrodynamics of one hull on a frequency grid: built once, read-only afterwards, shared
+// by every condition of a sweep. Interpolates in encounter frequency with PCHIP.
+#include <Eigen/Core>
+#include <complex>
+#include <cstddef>
+#include <vector>
+
+#include "engine/hull/geometry.hpp"
+#include "engine/section/close_fit.hpp"
+
+namespace seasweep::engine {
+
+struct SectionTableInput {
+  std::vector<HalfContour> contours;  // one per station, manual order
+  std::vector<SectionKind> kinds;     // same size as contours
+  std::vector<double> omegas;         // encounter-frequency grid (rad/s), strictly increasing
+  double density = 1025.0;            // kg/m^3
+  double gravity = 9.80665;           // m/s^2
+  // irregular = lid: lid.omega_max defaults to the largest grid frequency (one lid per section for
+  // all frequencies); interpolate: cells solved without lid, the bands are replaced by PCHIP.
+  CloseFitOptions options;
+};
+
+// One solved (section, frequency) cell.
+struct SectionCell {
+  SectionSolution solution;
+  std::vector<ModePotentials> offset_potentials;  // psi_k at the section's offset points
+};
+
+// Everything the strip theory reads for one section at one encounter frequency.
+struct SectionState {
+  double omega = 0.0;
+  SectionCoefficients coefficients;                // roll about O
+  Eigen::VectorXcd psi_sway, psi_heave, psi_roll;  // at hull panel midpoints
+  std::vector<ModePotentials> offset_potentials;   // at the offset points
+  std::complex<double> wave_sway, wave_heave, wave_roll;
+};
+
+class SectionTable {
+ public:
+  std::size_t section_count() const { return sections_.size(); }
+  const std::vector<double>& omegas() const { return omegas_; }
+  const std::vector<Panel>& panels(std::size_t section) const { return sections_.at(section).panels; }
+  const SectionCell& cell(std::size_t section, std::size_t frequency) const;
+  // True where the interpolate remedy replaced the solve by interpolation across an irregular band.
+  bool interpolated(std::size_t section, std::size_t frequency) const;
+
+  // State at any encounter frequency: PCHIP inside the grid. Below the grid everything is held at the
+  // lowest grid frequency except the damping and wave amplitudes, scaled by omega/omega_0 so that
+  // they vanish at omega = 0 (no NaN at omega_e = 0). Above the grid everything is held at the last
+  // grid frequency. Thread-safe.
+  SectionState at(std::size_t section, double omega) const;
+  SectionCoefficients coefficients(std::size_t section, double omega) const;
+
+ private:
+  friend class SectionTableBuilder;
+  struct Section {
+    std::vector<Panel> panels;
+    std::size_t offsets = 0;
+    std::vector<SectionCell> cells;
+    std::vector<bool> interpolated;
+    Eigen::MatrixXd values;  // rows = frequencies, columns = packed real quantities
+    Eigen::MatrixXd slopes;
+  };
+  std::vector<double> omegas_;
+  std::vector<Section> sections_;
+};
+
+// Describes the grid of independent (section, frequency) tasks; solve_cell is const and
+// thread-safe, so a task graph may call it for every cell in parallel and hand all cells to
+// assemble().
+class SectionTableBuilder {
+ public:
+  explicit SectionTableBuilder(SectionTableInput input);  // validates; throws ModelError
+  std::size_t section_count() const { return input_.contours.size(); }
+  std::size_t frequency_count() const { return input_.omegas.size(); }
+  SectionCell solve_cell(std::size_t section, std::size_t frequency) const;
+  // cells[section * frequency_count() + frequency]
+  SectionTable assemble(std::vector<SectionCell> cells) const;
+
+ private:
+  SectionTableInput input_;
+  CloseFitOptions solve_options_;
+};
+
+// Serial convenience: solves every cell in order and assembles the table.
+SectionTable build_section_table(SectionTableInput input);
+
+}  // namespace seasweep::engine

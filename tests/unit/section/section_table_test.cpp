@@ -1,0 +1,80 @@
+#include "engine/section/section_table.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/errors.hpp"
+#include "engine/section/standard_shapes.hpp"
+
+namespace seasweep::engine {
+namespace {
+
+SectionTableInput small_input() {
+  SectionTableInput input;
+  input.contours = {semicircle_contour(1.0, 8), rectangle_contour(2.0, 0.8)};
+  input.kinds = {SectionKind::surface_piercing, SectionKind::surface_piercing};
+  input.omegas = {1.0, 2.0, 3.5, 5.0};  // 5 rad/s lies above pi g / B for both sections: a lid
+  input.options.panels_per_segment = 2;
+  return input;
+}
+
+TEST(SectionTableBuilder, AssemblesIndependentlySolvedCellsIntoTheSameTableAsTheSerialBuild) {
+  const SectionTableInput input = small_input();
+  const SectionTableBuilder builder(input);
+  ASSERT_EQ(builder.section_count(), 2u);
+  ASSERT_EQ(builder.frequency_count(), 4u);
+  std::vector<SectionCell> cells(8);
+  for (std::size_t k = 8; k-- > 0;) cells[k] = builder.solve_cell(k / 4, k % 4);  // any order
+  const SectionTable parallel = builder.assemble(std::move(cells));
+  const SectionTable serial = build_section_table(input);
+  for (double omega : {1.2, 2.5}) {
+    EXPECT_EQ(parallel.coefficients(1, omega).a33, serial.coefficients(1, omega).a33);
+    EXPECT_EQ(parallel.at(0, omega).psi_roll, serial.at(0, omega).psi_roll);
+  }
+}
+
+TEST(SectionTable, ReturnsTheSolvedCellsAtTheGridFrequencies) {
+  const SectionTable table = build_section_table(small_input());
+  for (std::size_t f = 0; f < 4; ++f) {
+    const SectionCell& cell = table.cell(1, f);
+    const SectionState state = table.at(1, table.omegas()[f]);
+    EXPECT_NEAR(state.coefficients.b22, cell.solution.coefficients.b22,
+                1e-12 * std::abs(cell.solution.coefficients.b22));
+    EXPECT_LT((state.psi_heave - cell.solution.psi_heave).norm(), 1e-12 * cell.solution.psi_heave.norm());
+    EXPECT_LT(std::abs(state.offset_potentials[1].sway - cell.offset_potentials[1].sway), 1e-12);
+  }
+}
+
+TEST(SectionTable, UsesOneLidPerSectionPlacedForTheHighestGridFrequency) {
+  const SectionTable table = build_section_table(small_input());
+  EXPECT_GT(table.cell(0, 0).solution.lid_depth, 0.0);
+  EXPECT_EQ(table.cell(0, 0).solution.lid_depth, table.cell(0, 3).solution.lid_depth);
+}
+
+TEST(SectionTable, ClampsOutsideTheGridWithoutNaNAndDampingVanishingAtZeroFrequency) {
+  const SectionTable table = build_section_table(small_input());
+  const SectionState zero = table.at(0, 0.0);
+  EXPECT_EQ(zero.coefficients.b33, 0.0);
+  EXPECT_EQ(zero.coefficients.a33, table.cell(0, 0).solution.coefficients.a33);
+  const SectionState half = table.at(0, 0.5);
+  EXPECT_NEAR(half.coefficients.b22, 0.5 * table.cell(0, 0).solution.coefficients.b22, 1e-12);
+  const SectionState high = table.at(0, 10.0);
+  EXPECT_EQ(high.coefficients.a22, table.cell(0, 3).solution.coefficients.a22);
+  EXPECT_TRUE(std::isfinite(table.at(0, -1.0).coefficients.a44));
+}
+
+TEST(SectionTableBuilder, RejectsInconsistentInput) {
+  SectionTableInput input = small_input();
+  input.omegas = {2.0, 1.0};
+  EXPECT_THROW(SectionTableBuilder{input}, ModelError);
+  input = small_input();
+  input.kinds.pop_back();
+  EXPECT_THROW(SectionTableBuilder{input}, ModelError);
+  input = small_input();
+  input.contours[1] = {{1.0, 0.3}, {0.0, -1.0}};
+  EXPECT_THROW(SectionTableBuilder{input}, ModelError);
+}
+
+}  // namespace
+}  // namespace seasweep::engine
