@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   apps::add_section_command(app);
   apps::add_run_command(app);
   apps::add_sweep_command(app);
+  apps::add_inspect_command(app);
+  apps::add_merge_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

@@ -1,0 +1,71 @@
+// seasweep inspect STORE [--json]
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "apps/seasweep/commands.hpp"
+#include "io/store/reader.hpp"
+
+namespace seasweep::apps {
+namespace {
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+template <class T>
+std::string json_array(const std::vector<T>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", static_cast<double>(v[i]));
+    s += (i ? ", " : "") + std::string(buf);
+  }
+  return s + "]";
+}
+
+void run(const std::string& path, bool json) {
+  const io::StoreReader reader(path);
+  const io::StoreSummary s = reader.summary();
+  const io::StoreSpec& spec = reader.spec();
+  if (json) {
+    std::cout << "{\n  \"path\": " << json_string(s.path) << ",\n  \"config_sha256\": " << json_string(s.config_sha256)
+              << ",\n  \"seasweep_version\": " << json_string(s.seasweep_version) << ",\n  \"schema_version\": " << s.schema_version
+              << ",\n  \"hulls\": [";
+    for (std::size_t i = 0; i < s.hulls.size(); ++i) std::cout << (i ? ", " : "") << json_string(s.hulls[i]);
+    std::cout << "],\n  \"headings_deg\": " << json_array(spec.headings_deg) << ",\n  \"froude_numbers\": " << json_array(spec.froude_numbers)
+              << ",\n  \"wave_steepness\": " << json_array(spec.wave_steepness)
+              << ",\n  \"wavelength_ratios\": " << json_array(spec.wavelength_ratios) << ",\n  \"loads\": " << (s.loads ? "true" : "false")
+              << ",\n  \"pressures\": " << (s.pressures ? "true" : "false") << ",\n  \"conditions\": " << s.conditions
+              << ",\n  \"done\": " << s.done << ",\n  \"ok\": " << s.ok << ",\n  \"warnings\": " << s.warnings
+              << ",\n  \"failed\": " << s.failed << ",\n  \"pending\": " << s.pending << "\n}\n";
+    return;
+  }
+  std::printf("%s\n  SeaSweep %s, schema %lld, config sha256 %s\n", s.path.c_str(), s.seasweep_version.c_str(),
+              static_cast<long long>(s.schema_version), s.config_sha256.c_str());
+  std::printf("  hulls (%zu):", s.hulls.size());
+  for (const std::string& h : s.hulls) std::printf(" %s", h.c_str());
+  std::printf("\n  axes: %zu headings x %zu Froude numbers x %zu wave steepnesses, %zu wavelength ratios%s%s\n", s.headings,
+              s.froude_numbers, s.steepnesses, s.wavelength_ratios, s.loads ? ", loads" : "", s.pressures ? ", pressures" : "");
+  std::printf("  conditions: %zu in all, %zu done (%zu ok, %zu with warnings, %zu failed), %zu pending\n", s.conditions, s.done, s.ok,
+              s.warnings, s.failed, s.pending);
+}
+
+}  // namespace
+
+void add_inspect_command(CLI::App& app) {
+  auto path = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  CLI::App* cmd = app.add_subcommand("inspect", "Summarise a store: hulls, axes, conditions done / failed / pending, config hash");
+  cmd->add_option("store", *path, "SeaSweep store (HDF5)")->required();
+  cmd->add_flag("--json", *json, "Print JSON");
+  cmd->footer("Example:\n  seasweep inspect configs/sweeps/quickstart.h5 --json");
+  cmd->callback([path, json] { run(*path, *json); });
+}
+
+}  // namespace seasweep::apps

@@ -1,0 +1,93 @@
+"""A sweep through the real binary: readers, determinism, resume checks (issue #7)."""
+import csv
+import os
+import shutil
+import subprocess
+import sys
+import unittest
+
+import numpy as np
+import xarray as xr
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import seasweep_testing as st  # noqa: E402
+
+
+class SweepEndToEnd(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = st.temp_dir("seasweep-e2e-")
+        st.make_hulls(cls.dir)
+        cls.config = st.write_config(cls.dir, ["wigley-1.toml", "series60-cb070.toml"], steepness=(50.0,))
+        cls.one = os.path.join(cls.dir, "one.h5")
+        cls.two = os.path.join(cls.dir, "two.h5")
+        st.run(["sweep", cls.config, "--out", cls.one, "--threads", "1", "-q"])
+        st.run(["sweep", cls.config, "--out", cls.two, "--threads", "2", "-q"])
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def test_xarray_opens_the_root_and_a_hull_group_with_both_engines(self):
+        for engine in ("h5netcdf", "netcdf4"):
+            with xr.open_dataset(self.one, engine=engine) as ds:
+                self.assertEqual(ds.motion.dims, ("hull", "heading", "froude_number", "wave_steepness", "wavelength_ratio", "dof", "complex"))
+                self.assertEqual(list(ds.hull.values), ["wigley-1", "series60-cb070"])
+                self.assertEqual(list(ds.dof.values), ["surge", "sway", "heave", "roll", "pitch", "yaw"])
+                self.assertTrue(bool((ds.done == 1).all()))
+            with xr.open_dataset(self.one, engine=engine, group="hulls/wigley-1") as g:
+                self.assertIn("station_x", g.variables)
+                self.assertEqual(g.station_x.dims, ("station",))
+
+    def test_ncdump_lists_the_file(self):
+        p = subprocess.run(["ncdump", "-h", self.one], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("double motion(hull, heading, froude_number, wave_steepness, wavelength_ratio, dof, complex)", p.stdout)
+
+    def test_motion_in_the_store_equals_run_csv_for_the_same_case(self):
+        hull = os.path.join(self.dir, "wigley-1.toml")
+        out = os.path.join(self.dir, "wigley.csv")
+        st.run(["run", hull, "--csv", out, "--no-tables", "-q"])
+        with open(out) as f:
+            rows = [r for r in csv.DictReader(f) if float(r["heading_deg"]) == 180.0 and float(r["froude_number"]) == 0.2]
+        self.assertTrue(rows)
+        # The hull file's own wavelengths (0.5 .. 3.0 by 0.1) include the sweep's (by 0.25) at 0.5, 1.0, ...
+        with xr.open_dataset(self.one, engine="h5netcdf") as ds:
+            m = ds.motion.sel(hull="wigley-1", heading=180.0, froude_number=0.2, wave_steepness=50.0)
+            for r in rows:
+                ratio = float(r["wavelength_ratio"])
+                if not np.isclose(ds.wavelength_ratio.values, ratio).any():
+                    continue
+                x = m.sel(wavelength_ratio=ratio, method="nearest").sel(dof=r["dof"])
+                # Two independent section tables (different frequency grids) give the same motion to
+                # the interpolation accuracy of the 2-D data, well inside 1 %.
+                stored = complex(float(x.sel(complex="re")), float(x.sel(complex="im")))
+                expected = complex(float(r["real"]), float(r["imag"]))
+                self.assertLess(abs(stored - expected), 0.01 * max(abs(expected), 1e-3), (ratio, r["dof"]))
+
+    def test_one_and_two_threads_give_byte_identical_data(self):
+        st.assert_same_data(self.one, self.two)
+
+    def test_a_resume_with_a_changed_config_is_refused(self):
+        changed = os.path.join(self.dir, "changed.toml")
+        shutil.copy(self.config, changed)
+        with open(changed, "a") as f:
+            f.write("# a changed comment changes the hash\n")
+        copy = os.path.join(self.dir, "copy.h5")
+        shutil.copy(self.one, copy)
+        p = st.run(["sweep", changed, "--out", copy, "--resume"], check=False)
+        self.assertEqual(p.returncode, 3, p.stderr)
+        self.assertIn("config", p.stderr)
+        self.assertIn("--force", p.stderr)
+
+    def test_inspect_reports_every_condition_done(self):
+        import json
+        p = st.run(["inspect", self.one, "--json"])
+        s = json.loads(p.stdout)
+        self.assertEqual(s["conditions"], 2 * 3 * 2 * 1)
+        self.assertEqual(s["done"], s["conditions"])
+        self.assertEqual(s["pending"], 0)
+
+
+if __name__ == "__main__":
+    unittest.main()
