@@ -109,7 +109,14 @@ std::complex<double> exp_e1(std::complex<double> w, std::complex<double> exp_w) 
   const bool near_negative_axis = left && std::abs(w.imag()) < 0.5 * std::abs(w.real());
   const bool in_left_quadrant = left && std::abs(w.imag()) < std::abs(w.real());
   if (radius < kSeriesRadius || (in_left_quadrant && radius < kQuadrantRadius)) return series(w, exp_w);
-  if (near_negative_axis) return radius < kNegativeAxisRadius ? series(w, exp_w) : asymptotic(w);
+  if (near_negative_axis) {
+    if (radius < kNegativeAxisRadius) return series(w, exp_w);
+    // Past the Stokes line the exponentially small part -/+ i pi e^w of E1's continuation
+    // (E1(-x +/- i0) = -Ei(x) -/+ i pi) is not in the asymptotic series; at |w| = 40 and Re w = -36 it
+    // is 3e-14 relative, so it is added (NIST DLMF 6.2.4, 6.12.1).
+    const std::complex<double> branch(0.0, w.imag() >= 0.0 ? -std::numbers::pi : std::numbers::pi);
+    return asymptotic(w) + branch * exp_w;
+  }
   return continued_fraction(w);
 }
 

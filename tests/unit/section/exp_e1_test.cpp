@@ -126,10 +126,13 @@ TEST(ExpE1, IsConjugateSymmetric) {
 TEST(ExpE1, FollowsTheAsymptoticSeriesFarOnTheNegativeAxis) {
   // |w| = 60 near the negative axis uses the asymptotic series: compare with the long-double series
   // evaluated in the wedge where it is still exact to about 1e-12 (cancellation e^{|w|+Re w} ~ e^2).
-  const std::complex<double> w(-60.0, 5.0);
-  const cld exact = reference_series(cld(w.real(), w.imag()));
-  const std::complex<double> expected(static_cast<double>(exact.real()), static_cast<double>(exact.imag()));
-  EXPECT_LT(std::abs(exp_e1(w) - expected) / std::abs(expected), kRelativeTolerance);
+  // Just past |w| = 40, off the axis, the branch term i pi e^w matters at the 1e-14 level.
+  for (const std::complex<double> w : {std::complex<double>(-60.0, 5.0), std::polar(40.5, std::numbers::pi - 0.45),
+                                       std::polar(40.5, -(std::numbers::pi - 0.45)), std::polar(44.0, std::numbers::pi - 0.4)}) {
+    const cld exact = reference_series(cld(w.real(), w.imag()));
+    const std::complex<double> expected(static_cast<double>(exact.real()), static_cast<double>(exact.imag()));
+    EXPECT_LT(std::abs(exp_e1(w) - expected) / std::abs(expected), kRelativeTolerance) << "w = " << w;
+  }
 }
 
 }  // namespace
