@@ -1,0 +1,99 @@
+// seasweep hydrostatics FILE [--json]
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "apps/seasweep/commands.hpp"
+#include "engine/hull/hydrostatics.hpp"
+#include "io/hull_file.hpp"
+
+namespace seasweep::apps {
+namespace {
+
+struct HydrostaticsOptions {
+  std::string file;
+  bool json = false;
+  std::optional<double> water_density;
+};
+
+struct Row {
+  const char* key;
+  const char* label;
+  const char* unit;
+  double value;
+};
+
+std::vector<Row> rows(const engine::Hydrostatics& h) {
+  return {{"volume", "displaced volume", "m^3", h.volume},
+          {"displacement_mass", "displacement (rho V)", "kg", h.displacement_mass},
+          {"lcb", "LCB (x aft of origin)", "m", h.lcb},
+          {"kb", "KB", "m", h.kb},
+          {"waterplane_area", "waterplane area", "m^2", h.waterplane_area},
+          {"lcf", "LCF (x aft of origin)", "m", h.lcf},
+          {"bm_t", "BM transverse", "m", h.bm_t},
+          {"bm_l", "BM longitudinal", "m", h.bm_l},
+          {"gm_t", "GM transverse", "m", h.gm_t},
+          {"gm_l", "GM longitudinal", "m", h.gm_l},
+          {"c33", "C33", "N/m", h.c33},
+          {"c35", "C35 = C53", "N", h.c35},
+          {"c55", "C55", "N m", h.c55},
+          {"c44", "C44", "N m", h.c44},
+          {"mass", "mass", "kg", h.mass},
+          {"lcg", "LCG (x aft of origin)", "m", h.lcg},
+          {"zg", "zG (above waterline)", "m", h.zg},
+          {"draft", "draft", "m", h.draft},
+          {"origin_from_fp", "origin aft of FP", "m", h.origin_from_fp}};
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string json_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+void run(const HydrostaticsOptions& o) {
+  const auto ships = io::load_hull_file(o.file, o.water_density);
+  if (o.json) std::cout << (ships.size() == 1 ? "" : "[\n");
+  for (std::size_t i = 0; i < ships.size(); ++i) {
+    const engine::ShipModel& m = ships[i].model;
+    const engine::Hydrostatics h = engine::compute_hydrostatics(m.hull, m.mass);
+    for (const std::string& w : h.warnings) std::cerr << o.file << ": warning: " << m.hull.name() << ": " << w << "\n";
+    if (o.json) {
+      std::cout << "{\n  \"name\": " << json_string(m.hull.name()) << ",\n  \"water_density\": "
+                << json_number(m.hull.water_density()) << ",\n  \"gravity\": " << json_number(m.hull.gravity());
+      for (const Row& r : rows(h)) std::cout << ",\n  \"" << r.key << "\": " << json_number(r.value);
+      std::cout << "\n}" << (i + 1 < ships.size() ? ",\n" : "\n");
+    } else {
+      std::printf("%s%s\n", m.hull.name().c_str(), m.title.empty() ? "" : ("  (" + m.title + ")").c_str());
+      std::printf("  Lpp %.6g m, beam %.6g m, water density %.6g kg/m^3, g %.6g m/s^2\n", m.hull.lpp(), m.hull.beam(),
+                  m.hull.water_density(), m.hull.gravity());
+      std::printf("  %zu stations, %zu strips\n", m.hull.stations().size(), m.hull.strips().size());
+      for (const Row& r : rows(h)) std::printf("  %-26s %16.8g %s\n", r.label, r.value, r.unit);
+    }
+  }
+  if (o.json && ships.size() != 1) std::cout << "]\n";
+}
+
+}  // namespace
+
+void add_hydrostatics_command(CLI::App& app) {
+  auto opts = std::make_shared<HydrostaticsOptions>();
+  CLI::App* cmd = app.add_subcommand("hydrostatics", "Print the hydrostatics and mass properties of a hull file");
+  cmd->add_option("file", opts->file, "SMP card deck or TOML hull file")->required();
+  cmd->add_flag("--json", opts->json, "Print JSON (SI units; x positions aft of the origin)");
+  cmd->add_option("--water-density", opts->water_density, "Water density in kg/m^3 (default: the file's, or 1025)");
+  cmd->footer(
+      "Example:\n  seasweep hydrostatics configs/hulls/wigley-1.toml\n  seasweep hydrostatics configs/decks/box-barge.dat --json");
+  cmd->callback([opts] { run(*opts); });
+}
+
+}  // namespace seasweep::apps
