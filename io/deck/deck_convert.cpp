@@ -8,6 +8,7 @@
 #include "engine/hull/hydrostatics.hpp"
 #include "engine/hull/section_shape.hpp"
 #include "io/deck/deck_reader.hpp"
+#include "io/deck/fixed_field.hpp"
 #include "io/errors.hpp"
 
 namespace seasweep::io {
@@ -26,6 +27,46 @@ std::size_t deck_mass_index(std::size_t station, std::size_t nmas) {
 
 InputLocation at(const std::string& file, int line, int card_set, const std::string& field) {
   return InputLocation{file, line, card_set, field, 0, 0};
+}
+
+// The nearest value an F10 field of a deck holds exactly (about 8 significant digits): converting a
+// model to a deck rounds every real to it, as SMP's own cards would (docs/deck-format.md).
+double fit_f10(double v) {
+  if (!std::isfinite(v) || v == 0.0) return v;
+  const Field field{"", 1, 10, 4};
+  for (int digits = 17; digits >= 1; --digits) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    const double rounded = std::strtod(buf, nullptr);
+    if (format_real(rounded, field)) return rounded;
+  }
+  return v;
+}
+
+void fit_all(std::vector<double>& values) {
+  for (double& v : values) v = fit_f10(v);
+}
+
+// Rounds every real field of a converted ship to what its card can hold.
+void fit_to_cards(Ship& d) {
+  for (double* v : {&d.ell, &d.beam, &d.tmass, &d.e144, &d.e155, &d.e166, &d.e146, &d.zg, &d.vny, &d.grav, &d.amodl, &d.akell,
+                    &d.beamkl}) {
+    *v = fit_f10(*v);
+  }
+  for (auto* list : {&d.st1, &d.pmas, &d.xmas, &d.ymas, &d.zmas, &d.rrg, &d.hdg, &d.fn, &d.bam, &d.rd, &d.stpr, &d.stld, &d.b2, &d.b3}) {
+    fit_all(*list);
+  }
+  for (auto* table : {&d.y, &d.z, &d.pb2, &d.pb3}) {
+    for (auto& row : *table) fit_all(row);
+  }
+  for (BilgeKeel& b : d.bilge_keel) {
+    for (double* v : {&b.rfd, &b.deltad, &b.rkcd, &b.sd, &b.cosphd, &b.phid}) *v = fit_f10(*v);
+  }
+  for (auto& t : d.thmd) {
+    if (t) t = fit_f10(*t);
+  }
+  if (d.omin) d.omin = fit_f10(*d.omin);
+  if (d.omax) d.omax = fit_f10(*d.omax);
 }
 
 std::string number_text(double v) {
@@ -158,7 +199,7 @@ engine::ShipModel ship_from_deck(const Ship& d, const std::string& file, const s
   try {
     engine::Hull hull(name, lpp, d.beam * u.length, std::move(stations), water_density, gravity);
     engine::ShipModel model{d.title, std::move(hull), std::move(mass), std::move(r), std::move(c), std::move(o)};
-    engine::mass_properties(model.mass, 0.0);  // validates the mass data
+    engine::compute_hydrostatics(model.hull, model.mass);  // validates the buoyancy and the mass data
     return model;
   } catch (const engine::ModelError& e) {
     const bool mass_problem = e.field().find("mass") != std::string::npos || e.field().find("radius") != std::string::npos;
@@ -309,14 +350,13 @@ Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std
   d.amodl = r.submerged_length / u.length;
   d.mod = r.flow == engine::FlowRegime::laminar ? 1 : 2;
   if (r.model == engine::RollDampingModel::none) {
+    // Option 2, Method 1 with zero totals spread evenly (Sets 32-33): no viscous damping.
     d.idamp = 2;
-    d.iprcnt = d.ml == 2 ? 1 : 0;
+    d.iprcnt = 1;
     d.b2.assign(c.froude_numbers.size(), 0.0);
     d.b3.assign(c.froude_numbers.size(), 0.0);
-    if (d.iprcnt == 1) {
-      d.pb2.assign(nsec, std::vector<double>(c.froude_numbers.size(), 0.0));
-      d.pb3 = d.pb2;
-    }
+    d.pb2.assign(nsec, std::vector<double>(c.froude_numbers.size(), 100.0 / static_cast<double>(nsec)));
+    d.pb3 = d.pb2;
   } else {
     d.idamp = r.model == engine::RollDampingModel::smp_option2 ? 2 : 1;
     d.iprcnt = r.option2_method;
@@ -354,6 +394,7 @@ Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std
       fail("viscous_roll_damping.totals_per_froude", std::to_string(d.b2.size()) + " entries", "one per Froude number (Data Card Set 32)");
     }
   }
+  fit_to_cards(d);
   return d;
 }
 

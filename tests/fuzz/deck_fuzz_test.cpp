@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/deck/deck_convert.hpp"
 #include "io/deck/deck_reader.hpp"
 #include "io/deck/deck_writer.hpp"
 #include "io/errors.hpp"
@@ -32,7 +33,8 @@ constexpr int kMaxMutations = 4;
 // It reads the deck; a deck that reads must also write and read back to the same Deck.
 void check_one(const std::string& text) {
   const Deck deck = read_deck_text(text, "fuzz.dck");
-  // ---- HOOK for the lead: add the deck -> engine model conversion of `deck` here. ----
+  // A deck that reads must also convert to a valid SI model, or end in InputError.
+  for (std::size_t i = 0; i < deck.ships.size(); ++i) ship_from_deck(deck.ships[i], "fuzz.dck", "fuzz-" + std::to_string(i), 1025.0);
   std::string written;
   Deck again;
   try {
