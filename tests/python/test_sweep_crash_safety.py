@@ -75,15 +75,19 @@ class CrashSafety(unittest.TestCase):
 
     def test_sigint_finishes_the_work_in_flight_and_exits_130_with_resume_advice(self):
         store = os.path.join(self.dir, "interrupted.h5")
-        for attempt in range(5):
+        # The signal must arrive while the sweep runs; the machine's load varies, so each attempt
+        # that finished first tries earlier.
+        delay = 0.5 * self.duration
+        for attempt in range(8):
             if os.path.exists(store):
                 os.remove(store)
             p = self.start(store, resume=False)
-            time.sleep(0.6 * self.duration)
+            time.sleep(delay)
             p.send_signal(signal.SIGINT)
             _, err = p.communicate()
-            if p.returncode == 130:
+            if p.returncode != 0:
                 break
+            delay *= 0.5
         self.assertEqual(p.returncode, 130, err)
         self.assertIn("--resume", err)
         done = done_count(store)
