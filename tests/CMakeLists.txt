@@ -39,3 +39,4 @@ foreach(py ${SEASWEEP_PY_TESTS})
     ENVIRONMENT "SEASWEEP_BINARY=$<TARGET_FILE:seasweep>;SEASWEEP_SOURCE_DIR=${PROJECT_SOURCE_DIR};SEASWEEP_PYTHON=${SEASWEEP_PYTHON}"
     LABELS python)
 endforeach()
+add_subdirectory(store_fixture)

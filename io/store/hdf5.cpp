@@ -1,0 +1,447 @@
+#include "io/store/hdf5.hpp"
+
+#include <cstring>
+#include <mutex>
+
+namespace seasweep::io::h5 {
+namespace {
+
+herr_t collect_error(unsigned n, const H5E_error2_t* err, void* client) {
+  auto* text = static_cast<std::string*>(client);
+  if (n > 0) text->append("; ");
+  text->append(err->func_name ? err->func_name : "?");
+  text->append(": ");
+  text->append(err->desc ? err->desc : "");
+  char minor[128] = {0};
+  if (H5Eget_msg(err->min_num, nullptr, minor, sizeof(minor)) > 0) {
+    text->append(" (");
+    text->append(minor);
+    text->append(")");
+  }
+  return 0;
+}
+
+// HDF5 1.10.8 crashes (SEGV in H5F__close_cb) when its atexit handler closes a file whose
+// H5Fclose failed earlier, e.g. on a full disk. The store never needs that handler: every handle
+// is closed by RAII, and what the commit protocol flushed is on disk without it. So it is turned
+// off before the library initialises (H5dont_atexit must precede every other HDF5 call).
+const bool kNoAtexit = [] {
+  H5dont_atexit();
+  return true;
+}();
+
+}  // namespace
+
+void silence_error_printing() noexcept {
+  (void)kNoAtexit;
+  static std::once_flag once;
+  std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+}
+
+std::string take_error_stack() {
+  std::string text;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, collect_error, &text);
+  H5Eclear2(H5E_DEFAULT);
+  return text;
+}
+
+void fail(const Where& where, const std::string& what) {
+  const std::string stack = take_error_stack();
+  throw StoreError(where.file, where.path, what + (stack.empty() ? std::string() : " [HDF5: " + stack + "]"));
+}
+
+Datatype file_type(ElementType type) {
+  hid_t base = H5T_IEEE_F64LE;
+  switch (type) {
+    case ElementType::f64:
+      base = H5T_IEEE_F64LE;
+      break;
+    case ElementType::f32:
+      base = H5T_IEEE_F32LE;
+      break;
+    case ElementType::u8:
+      base = H5T_STD_U8LE;
+      break;
+    case ElementType::i8:
+      base = H5T_STD_I8LE;
+      break;
+    case ElementType::i32:
+      base = H5T_STD_I32LE;
+      break;
+    case ElementType::text:
+      return vlen_string_type();
+  }
+  return Datatype(check_id(H5Tcopy(base), {}, "H5Tcopy"));
+}
+
+hid_t native_type(ElementType type) {
+  switch (type) {
+    case ElementType::f64:
+      return H5T_NATIVE_DOUBLE;
+    case ElementType::f32:
+      return H5T_NATIVE_FLOAT;
+    case ElementType::u8:
+      return H5T_NATIVE_UINT8;
+    case ElementType::i8:
+      return H5T_NATIVE_INT8;
+    case ElementType::i32:
+      return H5T_NATIVE_INT32;
+    case ElementType::text:
+      break;
+  }
+  return H5I_INVALID_HID;
+}
+
+Datatype vlen_string_type() {
+  Datatype t(check_id(H5Tcopy(H5T_C_S1), {}, "H5Tcopy(H5T_C_S1)"));
+  check(H5Tset_size(t.get(), H5T_VARIABLE), {}, "H5Tset_size(H5T_VARIABLE)");
+  check(H5Tset_cset(t.get(), H5T_CSET_UTF8), {}, "H5Tset_cset(UTF8)");
+  return t;
+}
+
+Datatype fixed_string_type(std::size_t size) {
+  Datatype t(check_id(H5Tcopy(H5T_C_S1), {}, "H5Tcopy(H5T_C_S1)"));
+  check(H5Tset_size(t.get(), size == 0 ? 1 : size), {}, "H5Tset_size");
+  check(H5Tset_strpad(t.get(), H5T_STR_NULLTERM), {}, "H5Tset_strpad");
+  check(H5Tset_cset(t.get(), H5T_CSET_ASCII), {}, "H5Tset_cset(ASCII)");
+  return t;
+}
+
+PropertyList file_create_plist(const Where& where) {
+  PropertyList p(check_id(H5Pcreate(H5P_FILE_CREATE), where, "H5Pcreate(H5P_FILE_CREATE)"));
+  check(H5Pset_link_creation_order(p.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED), where,
+        "H5Pset_link_creation_order");
+  check(H5Pset_attr_creation_order(p.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED), where,
+        "H5Pset_attr_creation_order");
+  return p;
+}
+
+PropertyList file_access_plist(const Where& where) {
+  PropertyList p(check_id(H5Pcreate(H5P_FILE_ACCESS), where, "H5Pcreate(H5P_FILE_ACCESS)"));
+  check(H5Pset_fapl_sec2(p.get()), where, "H5Pset_fapl_sec2");
+  // The 1.8 format as the lower bound (dense attribute storage, creation order; superblock v2,
+  // which has no file-consistency flags, so a killed writer leaves no flag that needs h5clear);
+  // the upper bound allows the 1.10 virtual-dataset layout for merge masters.
+  check(H5Pset_libver_bounds(p.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST), where, "H5Pset_libver_bounds");
+  // Lock the file where the file system supports it; do not fail where it does not (NFS).
+  check(H5Pset_file_locking(p.get(), true, true), where, "H5Pset_file_locking");
+  return p;
+}
+
+PropertyList group_create_plist(const Where& where) {
+  PropertyList p(check_id(H5Pcreate(H5P_GROUP_CREATE), where, "H5Pcreate(H5P_GROUP_CREATE)"));
+  check(H5Pset_link_creation_order(p.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED), where,
+        "H5Pset_link_creation_order");
+  check(H5Pset_attr_creation_order(p.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED), where,
+        "H5Pset_attr_creation_order");
+  return p;
+}
+
+Dataspace simple_space(const std::vector<hsize_t>& dims, const Where& where) {
+  return Dataspace(check_id(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), where,
+                            "H5Screate_simple"));
+}
+
+Dataspace scalar_space(const Where& where) {
+  return Dataspace(check_id(H5Screate(H5S_SCALAR), where, "H5Screate(H5S_SCALAR)"));
+}
+
+bool link_exists(hid_t loc, const std::string& path) {
+  // Check each component, as H5Lexists requires the intermediate links to exist.
+  std::size_t pos = 0;
+  while (pos <= path.size()) {
+    std::size_t next = path.find('/', pos);
+    if (next == std::string::npos) next = path.size();
+    const std::string prefix = path.substr(0, next);
+    if (!prefix.empty() && prefix != "/") {
+      const htri_t e = H5Lexists(loc, prefix.c_str(), H5P_DEFAULT);
+      if (e <= 0) {
+        H5Eclear2(H5E_DEFAULT);
+        return false;
+      }
+    }
+    pos = next + 1;
+  }
+  return true;
+}
+
+Group create_group(hid_t loc, const std::string& name, const Where& where) {
+  PropertyList gcpl = group_create_plist(where);
+  return Group(check_id(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), where,
+                        "H5Gcreate2 failed"));
+}
+
+Group open_group(hid_t loc, const std::string& name, const Where& where) {
+  if (!link_exists(loc, name)) throw StoreError(where.file, where.path, "missing group '" + name + "'");
+  return Group(check_id(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), where, "H5Gopen2 failed"));
+}
+
+Dataset open_dataset(hid_t loc, const std::string& name, const Where& where) {
+  if (!link_exists(loc, name)) throw StoreError(where.file, where.path, "missing variable '" + name + "'");
+  return Dataset(check_id(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), where, "H5Dopen2 failed"));
+}
+
+std::vector<hsize_t> dataset_dims(hid_t dataset, const Where& where) {
+  Dataspace space(check_id(H5Dget_space(dataset), where, "H5Dget_space"));
+  const int rank = check(H5Sget_simple_extent_ndims(space.get()), where, "H5Sget_simple_extent_ndims");
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  if (rank > 0)
+    check(H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr), where, "H5Sget_simple_extent_dims");
+  return dims;
+}
+
+namespace {
+
+void replace_attribute(hid_t obj, const std::string& name, const Where& where) {
+  const htri_t e = check_tri(H5Aexists(obj, name.c_str()), where, "H5Aexists");
+  if (e > 0) check(H5Adelete(obj, name.c_str()), where, "H5Adelete");
+}
+
+void write_numeric_attribute(hid_t obj, const std::string& name, hid_t file_t, hid_t mem_t, const void* data,
+                             std::size_t n, bool scalar, const Where& where) {
+  replace_attribute(obj, name, where);
+  Dataspace space = scalar ? scalar_space(where) : simple_space({static_cast<hsize_t>(n)}, where);
+  Attribute a(check_id(H5Acreate2(obj, name.c_str(), file_t, space.get(), H5P_DEFAULT, H5P_DEFAULT), where,
+                       ("H5Acreate2(" + name + ")").c_str()));
+  check(H5Awrite(a.get(), mem_t, data), where, ("H5Awrite(" + name + ")").c_str());
+}
+
+}  // namespace
+
+void write_attribute(hid_t obj, const std::string& name, const std::string& text, const Where& where) {
+  replace_attribute(obj, name, where);
+  Datatype t = fixed_string_type(text.size());
+  // ASCII like netCDF-C's NC_CHAR, unless the text is not ASCII (a config with "λ/H" in a
+  // comment): then UTF-8, so that h5py and h5netcdf decode it as such.
+  for (unsigned char c : text) {
+    if (c >= 0x80) {
+      check(H5Tset_cset(t.get(), H5T_CSET_UTF8), where, "H5Tset_cset(UTF8)");
+      break;
+    }
+  }
+  Dataspace space = scalar_space(where);
+  Attribute a(check_id(H5Acreate2(obj, name.c_str(), t.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), where,
+                       ("H5Acreate2(" + name + ")").c_str()));
+  std::vector<char> buffer(text.size() == 0 ? 1 : text.size(), '\0');
+  std::memcpy(buffer.data(), text.data(), text.size());
+  check(H5Awrite(a.get(), t.get(), buffer.data()), where, ("H5Awrite(" + name + ")").c_str());
+}
+
+void write_attribute(hid_t obj, const std::string& name, double value, const Where& where) {
+  write_numeric_attribute(obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value, 1, true, where);
+}
+
+void write_attribute(hid_t obj, const std::string& name, std::int64_t value, const Where& where) {
+  write_numeric_attribute(obj, name, H5T_STD_I64LE, H5T_NATIVE_INT64, &value, 1, true, where);
+}
+
+void write_attribute(hid_t obj, const std::string& name, const std::vector<double>& values,
+                     const Where& where) {
+  write_numeric_attribute(obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values.data(), values.size(), false,
+                          where);
+}
+
+void write_attribute(hid_t obj, const std::string& name, ElementType type, const std::vector<double>& values,
+                     const Where& where) {
+  Datatype ft = file_type(type);
+  write_numeric_attribute(obj, name, ft.get(), H5T_NATIVE_DOUBLE, values.data(), values.size(), false, where);
+}
+
+bool has_attribute(hid_t obj, const std::string& name, const Where& where) {
+  return check_tri(H5Aexists(obj, name.c_str()), where, "H5Aexists") > 0;
+}
+
+std::string read_text_attribute(hid_t obj, const std::string& name, const Where& where) {
+  if (!has_attribute(obj, name, where))
+    throw StoreError(where.file, where.path, "missing attribute '" + name + "'");
+  Attribute a(check_id(H5Aopen(obj, name.c_str(), H5P_DEFAULT), where, "H5Aopen"));
+  Datatype t(check_id(H5Aget_type(a.get()), where, "H5Aget_type"));
+  if (H5Tget_class(t.get()) != H5T_STRING) {
+    throw StoreError(where.file, where.path, "attribute '" + name + "' is not a string");
+  }
+  const htri_t is_vlen = check_tri(H5Tis_variable_str(t.get()), where, "H5Tis_variable_str");
+  if (is_vlen > 0) {
+    Datatype mem = vlen_string_type();
+    check(H5Tset_cset(mem.get(), H5Tget_cset(t.get())), where, "H5Tset_cset");
+    char* value = nullptr;
+    check(H5Aread(a.get(), mem.get(), &value), where, ("H5Aread(" + name + ")").c_str());
+    std::string out = value ? value : "";
+    Dataspace space(check_id(H5Aget_space(a.get()), where, "H5Aget_space"));
+    H5Dvlen_reclaim(mem.get(), space.get(), H5P_DEFAULT, &value);
+    return out;
+  }
+  const std::size_t size = H5Tget_size(t.get());
+  std::vector<char> buffer(size + 1, '\0');
+  Datatype mem = fixed_string_type(size + 1);
+  check(H5Tset_cset(mem.get(), H5Tget_cset(t.get())), where, "H5Tset_cset");  // no cset conversion exists
+  check(H5Aread(a.get(), mem.get(), buffer.data()), where, ("H5Aread(" + name + ")").c_str());
+  return std::string(buffer.data());
+}
+
+double read_double_attribute(hid_t obj, const std::string& name, const Where& where) {
+  if (!has_attribute(obj, name, where))
+    throw StoreError(where.file, where.path, "missing attribute '" + name + "'");
+  Attribute a(check_id(H5Aopen(obj, name.c_str(), H5P_DEFAULT), where, "H5Aopen"));
+  Dataspace space(check_id(H5Aget_space(a.get()), where, "H5Aget_space"));
+  if (H5Sget_simple_extent_npoints(space.get()) != 1) {
+    throw StoreError(where.file, where.path, "attribute '" + name + "' is not a single number");
+  }
+  double value = 0.0;
+  check(H5Aread(a.get(), H5T_NATIVE_DOUBLE, &value), where, ("H5Aread(" + name + ")").c_str());
+  return value;
+}
+
+std::int64_t read_int_attribute(hid_t obj, const std::string& name, const Where& where) {
+  if (!has_attribute(obj, name, where))
+    throw StoreError(where.file, where.path, "missing attribute '" + name + "'");
+  Attribute a(check_id(H5Aopen(obj, name.c_str(), H5P_DEFAULT), where, "H5Aopen"));
+  Dataspace space(check_id(H5Aget_space(a.get()), where, "H5Aget_space"));
+  if (H5Sget_simple_extent_npoints(space.get()) != 1) {
+    throw StoreError(where.file, where.path, "attribute '" + name + "' is not a single number");
+  }
+  std::int64_t value = 0;
+  check(H5Aread(a.get(), H5T_NATIVE_INT64, &value), where, ("H5Aread(" + name + ")").c_str());
+  return value;
+}
+
+namespace {
+
+Dataspace select_slab(hid_t dataset, const std::vector<hsize_t>& start, const std::vector<hsize_t>& count,
+                      const Where& where) {
+  Dataspace file_space(check_id(H5Dget_space(dataset), where, "H5Dget_space"));
+  if (!start.empty()) {
+    check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
+          where, "H5Sselect_hyperslab");
+  }
+  return file_space;
+}
+
+Dataspace memory_space(const std::vector<hsize_t>& count, const Where& where) {
+  return count.empty() ? scalar_space(where) : simple_space(count, where);
+}
+
+}  // namespace
+
+void write_slab(hid_t dataset, hid_t mem_type, const std::vector<hsize_t>& start,
+                const std::vector<hsize_t>& count, const void* data, const Where& where) {
+  if (start.empty()) {  // the whole dataset
+    check(H5Dwrite(dataset, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), where, "H5Dwrite failed");
+    return;
+  }
+  Dataspace file_space = select_slab(dataset, start, count, where);
+  Dataspace mem_space = memory_space(count, where);
+  check(H5Dwrite(dataset, mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT, data), where,
+        "H5Dwrite failed");
+}
+
+void read_slab(hid_t dataset, hid_t mem_type, const std::vector<hsize_t>& start,
+               const std::vector<hsize_t>& count, void* data, const Where& where) {
+  if (start.empty()) {  // the whole dataset
+    check(H5Dread(dataset, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), where, "H5Dread failed");
+    return;
+  }
+  Dataspace file_space = select_slab(dataset, start, count, where);
+  Dataspace mem_space = memory_space(count, where);
+  check(H5Dread(dataset, mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT, data), where,
+        "H5Dread failed");
+}
+
+namespace {
+template <typename T>
+std::vector<T> read_all(hid_t dataset, hid_t mem_type, const Where& where) {
+  const std::vector<hsize_t> dims = dataset_dims(dataset, where);
+  std::size_t n = 1;
+  for (hsize_t d : dims) n *= static_cast<std::size_t>(d);
+  std::vector<T> out(n);
+  if (n > 0)
+    check(H5Dread(dataset, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), where, "H5Dread failed");
+  return out;
+}
+}  // namespace
+
+std::vector<double> read_all_doubles(hid_t dataset, const Where& where) {
+  return read_all<double>(dataset, H5T_NATIVE_DOUBLE, where);
+}
+std::vector<std::uint8_t> read_all_u8(hid_t dataset, const Where& where) {
+  return read_all<std::uint8_t>(dataset, H5T_NATIVE_UINT8, where);
+}
+std::vector<std::int8_t> read_all_i8(hid_t dataset, const Where& where) {
+  return read_all<std::int8_t>(dataset, H5T_NATIVE_INT8, where);
+}
+
+namespace {
+
+std::vector<std::string> read_strings(hid_t dataset, hid_t file_space, hid_t mem_space, std::size_t n,
+                                      const Where& where) {
+  Datatype t(check_id(H5Dget_type(dataset), where, "H5Dget_type"));
+  if (H5Tget_class(t.get()) != H5T_STRING)
+    throw StoreError(where.file, where.path, "variable is not a string");
+  std::vector<std::string> out;
+  out.reserve(n);
+  if (n == 0) return out;
+  if (check_tri(H5Tis_variable_str(t.get()), where, "H5Tis_variable_str") > 0) {
+    Datatype mem = vlen_string_type();
+    check(H5Tset_cset(mem.get(), H5Tget_cset(t.get())), where, "H5Tset_cset");
+    std::vector<char*> ptrs(n, nullptr);
+    check(H5Dread(dataset, mem.get(), mem_space, file_space, H5P_DEFAULT, ptrs.data()), where,
+          "H5Dread failed");
+    for (char* p : ptrs) out.emplace_back(p ? p : "");
+    Dataspace space(
+        check_id(mem_space == H5S_ALL ? H5Dget_space(dataset) : H5Scopy(mem_space), where, "space"));
+    H5Dvlen_reclaim(mem.get(), space.get(), H5P_DEFAULT, ptrs.data());
+  } else {
+    const std::size_t size = H5Tget_size(t.get());
+    Datatype mem = fixed_string_type(size + 1);
+    check(H5Tset_cset(mem.get(), H5Tget_cset(t.get())), where, "H5Tset_cset");
+    std::vector<char> buffer(n * (size + 1), '\0');
+    check(H5Dread(dataset, mem.get(), mem_space, file_space, H5P_DEFAULT, buffer.data()), where,
+          "H5Dread failed");
+    for (std::size_t i = 0; i < n; ++i) out.emplace_back(buffer.data() + i * (size + 1));
+  }
+  return out;
+}
+
+std::size_t product(const std::vector<hsize_t>& v) {
+  std::size_t n = 1;
+  for (hsize_t d : v) n *= static_cast<std::size_t>(d);
+  return n;
+}
+
+}  // namespace
+
+std::vector<std::string> read_all_strings(hid_t dataset, const Where& where) {
+  return read_strings(dataset, H5S_ALL, H5S_ALL, product(dataset_dims(dataset, where)), where);
+}
+
+void write_all_strings(hid_t dataset, const std::vector<std::string>& values, const Where& where) {
+  std::vector<const char*> ptrs;
+  ptrs.reserve(values.size());
+  for (const std::string& s : values) ptrs.push_back(s.c_str());
+  Datatype mem = vlen_string_type();
+  check(H5Dwrite(dataset, mem.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), where, "H5Dwrite failed");
+}
+
+void write_string_slab(hid_t dataset, const std::vector<hsize_t>& start, const std::vector<hsize_t>& count,
+                       const std::vector<std::string>& values, const Where& where) {
+  std::vector<const char*> ptrs;
+  ptrs.reserve(values.size());
+  for (const std::string& s : values) ptrs.push_back(s.c_str());
+  Datatype mem = vlen_string_type();
+  write_slab(dataset, mem.get(), start, count, ptrs.data(), where);
+}
+
+std::vector<std::string> read_string_slab(hid_t dataset, const std::vector<hsize_t>& start,
+                                          const std::vector<hsize_t>& count, const Where& where) {
+  Dataspace file_space = select_slab(dataset, start, count, where);
+  Dataspace mem_space = memory_space(count, where);
+  return read_strings(dataset, file_space.get(), mem_space.get(), product(count), where);
+}
+
+int file_descriptor(hid_t file, const Where& where) {
+  void* handle = nullptr;
+  check(H5Fget_vfd_handle(file, H5P_DEFAULT, &handle), where, "H5Fget_vfd_handle");
+  if (handle == nullptr) throw StoreError(where.file, where.path, "the HDF5 driver gave no file descriptor");
+  return *static_cast<int*>(handle);
+}
+
+}  // namespace seasweep::io::h5

@@ -1,0 +1,351 @@
+#include "io/store/schema.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <set>
+
+namespace seasweep::io {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::vector<double> complex_values(const std::vector<std::complex<double>>& v) {
+  // std::complex<double> is laid out as double[2] (re, im): the trailing `complex` dimension.
+  std::vector<double> out(v.size() * 2);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    out[2 * i] = v[i].real();
+    out[2 * i + 1] = v[i].imag();
+  }
+  return out;
+}
+
+template <typename T>
+std::vector<double> as_doubles(const std::vector<T>& v) {
+  return std::vector<double>(v.begin(), v.end());
+}
+
+std::vector<VariableDescriptor> make_condition_variables() {
+  using engine::ConditionResult;
+  using h5::ElementType;
+  std::vector<VariableDescriptor> t;
+
+  t.push_back(
+      {"motion",
+       Placement::root,
+       Scope::condition,
+       {"wavelength_ratio", "dof", "complex"},
+       ElementType::f64,
+       kNaN,
+       "1",
+       "motion transfer function: surge, sway, heave per wave amplitude; roll, pitch, yaw per wave slope",
+       {},
+       {},
+       nullptr,
+       [](const ConditionResult& r) { return complex_values(r.motion); },
+       nullptr});
+  t.push_back({"encounter_frequency",
+               Placement::root,
+               Scope::hull_heading_froude,
+               {"wavelength_ratio"},
+               ElementType::f64,
+               kNaN,
+               "rad s-1",
+               "encounter frequency omega_e = omega - omega^2 V cos(heading) / g, with its sign",
+               {},
+               {},
+               nullptr,
+               [](const ConditionResult& r) { return r.encounter_frequency; },
+               nullptr});
+  t.push_back({"wave_frequency",
+               Placement::root,
+               Scope::hull,
+               {"wavelength_ratio"},
+               ElementType::f64,
+               kNaN,
+               "rad s-1",
+               "wave frequency omega",
+               {},
+               {},
+               nullptr,
+               [](const ConditionResult& r) { return r.wave_frequency; },
+               nullptr});
+  t.push_back({"wavenumber",
+               Placement::root,
+               Scope::hull,
+               {"wavelength_ratio"},
+               ElementType::f64,
+               kNaN,
+               "rad m-1",
+               "wavenumber k = omega^2 / g",
+               {},
+               {},
+               nullptr,
+               [](const ConditionResult& r) { return r.wavenumber; },
+               nullptr});
+  t.push_back({"low_encounter_frequency",
+               Placement::root,
+               Scope::condition,
+               {"wavelength_ratio"},
+               ElementType::u8,
+               0.0,
+               "",
+               "1 where |omega_e| is below the validity threshold of strip theory",
+               {{"flag_meanings", "valid low_encounter_frequency"}},
+               {0.0, 1.0},
+               nullptr,
+               [](const ConditionResult& r) { return as_doubles(r.low_encounter_frequency); },
+               nullptr});
+  t.push_back({"roll_amplitude",
+               Placement::root,
+               Scope::condition,
+               {},
+               ElementType::f64,
+               kNaN,
+               "rad",
+               "converged maximum roll amplitude of the quasi-linear roll iteration",
+               {},
+               {},
+               nullptr,
+               [](const ConditionResult& r) { return std::vector<double>{r.roll.max_roll_amplitude}; },
+               nullptr});
+  t.push_back({"roll_damping_equivalent",
+               Placement::root,
+               Scope::condition,
+               {},
+               ElementType::f64,
+               kNaN,
+               "N m s",
+               "linearised viscous roll damping B44 used in the last roll iteration",
+               {},
+               {},
+               nullptr,
+               [](const ConditionResult& r) { return std::vector<double>{r.roll.b44_equivalent}; },
+               nullptr});
+  t.push_back(
+      {"roll_iterations",
+       Placement::root,
+       Scope::condition,
+       {},
+       ElementType::i32,
+       0.0,
+       "1",
+       "iterations of the quasi-linear roll iteration",
+       {},
+       {},
+       nullptr,
+       [](const ConditionResult& r) { return std::vector<double>{static_cast<double>(r.roll.iterations)}; },
+       nullptr});
+  t.push_back({"roll_converged",
+               Placement::root,
+               Scope::condition,
+               {},
+               ElementType::u8,
+               0.0,
+               "",
+               "1 if the quasi-linear roll iteration converged",
+               {{"flag_meanings", "not_converged converged"}},
+               {0.0, 1.0},
+               nullptr,
+               [](const ConditionResult& r) { return std::vector<double>{r.roll.converged ? 1.0 : 0.0}; },
+               nullptr});
+  t.push_back(
+      {"status",
+       Placement::root,
+       Scope::condition,
+       {},
+       ElementType::i8,
+       0.0,
+       "",
+       "condition status: 0 not computed, 1 ok, 2 ok with warnings, negative failed",
+       {{"flag_meanings", "internal_error invalid_input numerical_failure not_computed ok ok_with_warnings"}},
+       {-3.0, -2.0, -1.0, 0.0, 1.0, 2.0},
+       nullptr,
+       [](const ConditionResult& r) { return std::vector<double>{static_cast<double>(r.status)}; },
+       nullptr});
+  t.push_back({"message",
+               Placement::root,
+               Scope::condition,
+               {},
+               ElementType::text,
+               0.0,
+               "",
+               "why the condition failed, or its warnings joined",
+               {},
+               {},
+               nullptr,
+               nullptr,
+               [](const ConditionResult& r) { return r.message; }});
+  t.push_back({"load",
+               Placement::hull_group,
+               Scope::condition,
+               {"wavelength_ratio", "cut", "load_component", "complex"},
+               ElementType::f64,
+               kNaN,
+               "1",
+               "sectional load on the part forward of the cut: shear / (rho g zeta_a B Lpp), "
+               "moments / (rho g zeta_a B Lpp^2)",
+               {},
+               {},
+               [](const StoreSpec& s) { return s.loads; },
+               [](const ConditionResult& r) { return complex_values(r.load); },
+               nullptr});
+  t.push_back({"pressure",
+               Placement::hull_group,
+               Scope::condition,
+               {"wavelength_ratio", "pressure_point", "complex"},
+               ElementType::f64,
+               kNaN,
+               "1",
+               "hull pressure p / (rho g zeta_a)",
+               {},
+               {},
+               [](const StoreSpec& s) { return s.pressures; },
+               [](const ConditionResult& r) { return complex_values(r.pressure); },
+               nullptr});
+  return t;
+}
+
+}  // namespace
+
+const std::vector<VariableDescriptor>& condition_variables() {
+  static const std::vector<VariableDescriptor> table = make_condition_variables();
+  return table;
+}
+
+std::vector<NumericAttribute> hull_attributes(const engine::Hull& hull, const engine::Hydrostatics& hs) {
+  return {
+      {"Lpp", hull.lpp(), "m"},
+      {"beam", hull.beam(), "m"},
+      {"draft", hs.draft, "m"},
+      {"water_density", hull.water_density(), "kg m-3"},
+      {"gravity", hull.gravity(), "m s-2"},
+      {"volume", hs.volume, "m3"},
+      {"displacement", hs.displacement_mass, "kg"},
+      {"mass", hs.mass, "kg"},
+      {"origin_from_fp", hs.origin_from_fp, "m"},
+      {"LCB", hs.lcb, "m"},
+      {"LCG", hs.lcg, "m"},
+      {"LCF", hs.lcf, "m"},
+      {"ZB", hs.zb, "m"},
+      {"ZG", hs.zg, "m"},
+      {"KB", hs.kb, "m"},
+      {"waterplane_area", hs.waterplane_area, "m2"},
+      {"BM_T", hs.bm_t, "m"},
+      {"BM_L", hs.bm_l, "m"},
+      {"GM", hs.gm_t, "m"},
+      {"GM_L", hs.gm_l, "m"},
+      {"C33", hs.c33, "N m-1"},
+      {"C35", hs.c35, "N"},
+      {"C44", hs.c44, "N m"},
+      {"C55", hs.c55, "N m"},
+  };
+}
+
+HullInfo make_hull_info(const std::string& name, const std::string& title, const std::string& input_file,
+                        const std::string& input_sha256, const engine::Hull& hull,
+                        const engine::Hydrostatics& hs) {
+  HullInfo h;
+  h.name = name;
+  h.title = title;
+  h.input_file = input_file;
+  h.input_sha256 = input_sha256;
+  h.attributes = hull_attributes(hull, hs);
+  for (const engine::Station& st : hull.stations()) h.station_x.push_back(st.x_from_fp - hs.origin_from_fp);
+  for (double x : hull.cuts_from_fp()) h.cut_x.push_back(x - hs.origin_from_fp);
+  return h;
+}
+
+std::string group_name(const std::string& hull_name) {
+  std::string out;
+  for (unsigned char c : hull_name) {
+    out += (std::isalnum(c) || c == '_' || c == '.' || c == '+' || c == '-') ? static_cast<char>(c) : '_';
+  }
+  if (out.empty() || !(std::isalnum(static_cast<unsigned char>(out[0])) || out[0] == '_')) out = "_" + out;
+  return out;
+}
+
+void validate_spec(const StoreSpec& spec, const std::string& file) {
+  std::vector<std::string> problems;
+  auto need = [&](bool ok, const std::string& what) {
+    if (!ok) problems.push_back(what);
+  };
+  need(!spec.hulls.empty(), "no hulls");
+  need(!spec.headings_deg.empty(), "no headings");
+  need(!spec.froude_numbers.empty(), "no Froude numbers");
+  need(!spec.wave_steepness.empty(), "no wave steepnesses");
+  need(!spec.wavelength_ratios.empty(), "no wavelength ratios");
+  std::set<std::string> groups;
+  for (const HullInfo& h : spec.hulls) {
+    const std::string label = "hull '" + h.name + "'";
+    need(!h.name.empty(), "a hull has an empty name");
+    need(groups.insert(group_name(h.name)).second,
+         label + ": its group name '" + group_name(h.name) + "' is not unique");
+    if (spec.loads) need(!h.cut_x.empty(), label + ": loads are stored but cut_x is empty");
+    if (spec.pressures) {
+      need(!h.pressure_point_x.empty(), label + ": pressures are stored but there are no pressure points");
+      need(h.pressure_point_y.size() == h.pressure_point_x.size() &&
+               h.pressure_point_z.size() == h.pressure_point_x.size(),
+           label + ": pressure_point_x/y/z differ in length");
+    }
+    for (const HullTable& table : h.tables) {
+      need(!table.group.empty() && table.group.find('/') == std::string::npos,
+           label + ": table group name '" + table.group + "' must be one non-empty name");
+    }
+  }
+  if (problems.empty()) return;
+  std::string message = "invalid store layout:";
+  for (const std::string& p : problems) message += "\n  " + p;
+  throw StoreError(file, "", message);
+}
+
+std::vector<std::string> scope_dims(const VariableDescriptor& v) {
+  std::vector<std::string> dims;
+  if (v.placement == Placement::root) dims.push_back("hull");
+  if (v.scope == Scope::condition || v.scope == Scope::hull_heading_froude) {
+    dims.push_back("heading");
+    dims.push_back("froude_number");
+  }
+  if (v.scope == Scope::condition) dims.push_back("wave_steepness");
+  return dims;
+}
+
+std::vector<std::string> full_dims(const VariableDescriptor& v) {
+  std::vector<std::string> dims = scope_dims(v);
+  dims.insert(dims.end(), v.trailing_dims.begin(), v.trailing_dims.end());
+  return dims;
+}
+
+std::size_t dimension_length(const StoreSpec& spec, const std::string& dim, std::size_t hull_index) {
+  if (dim == "hull") return spec.hulls.size();
+  if (dim == "heading") return spec.headings_deg.size();
+  if (dim == "froude_number") return spec.froude_numbers.size();
+  if (dim == "wave_steepness") return spec.wave_steepness.size();
+  if (dim == "wavelength_ratio") return spec.wavelength_ratios.size();
+  if (dim == "dof") return engine::kDegreesOfFreedom;
+  if (dim == "complex") return 2;
+  if (dim == "load_component") return engine::kLoadComponents;
+  const HullInfo& h = spec.hulls.at(hull_index);
+  if (dim == "station") return h.station_x.size();
+  if (dim == "cut") return h.cut_x.size();
+  if (dim == "pressure_point") return h.pressure_point_x.size();
+  throw StoreError("", "", "unknown dimension '" + dim + "'");
+}
+
+std::vector<hsize_t> chunk_shape(const std::vector<hsize_t>& dims, std::size_t fixed_leading,
+                                 std::size_t element_bytes) {
+  std::vector<hsize_t> chunk(dims.size(), 1);
+  for (std::size_t i = fixed_leading; i < dims.size(); ++i) chunk[i] = dims[i] == 0 ? 1 : dims[i];
+  // Shrink the first trailing dimension that makes the chunk too large, then the next.
+  for (std::size_t i = fixed_leading; i < dims.size(); ++i) {
+    std::size_t rest = element_bytes;
+    for (std::size_t j = i + 1; j < dims.size(); ++j) rest *= static_cast<std::size_t>(chunk[j]);
+    const std::size_t fit = kMaxChunkBytes / rest;
+    if (fit >= chunk[i]) break;
+    chunk[i] = fit == 0 ? 1 : fit;
+    if (fit > 0) break;
+  }
+  return chunk;
+}
+
+}  // namespace seasweep::io

@@ -1,0 +1,273 @@
+#include "io/store/writer.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "io/store/layout.hpp"
+
+namespace seasweep::io {
+namespace {
+
+// Axis values in a result are copies of the sweep's axes; allow for a printed-and-parsed round trip.
+constexpr double kAxisTolerance = 1e-9;
+
+bool same_axis_value(double a, double b) {
+  return std::abs(a - b) <= kAxisTolerance * std::max(1.0, std::abs(b));
+}
+
+std::string short_hash(const std::string& h) { return h.empty() ? "(none)" : h; }
+
+}  // namespace
+
+struct StoreWriter::Impl {
+  detail::OpenStore store;
+  WriterOptions options;
+  std::vector<std::uint8_t> done;
+  std::vector<std::int8_t> status;
+  // Per variable of a non-condition scope: which (hull, heading, Fn) or hull slabs hold data.
+  std::vector<std::vector<std::uint8_t>> written;
+  std::vector<std::string> forced;
+  std::chrono::steady_clock::time_point last_fsync = std::chrono::steady_clock::now();
+  bool dirty_since_fsync = false;
+  bool closed = false;
+  bool touched_file = false;  // the current commit has started writing
+  std::string failure;
+
+  explicit Impl(detail::OpenStore s, WriterOptions o) : store(std::move(s)), options(o) {}
+
+  std::size_t scope_key(const VariableDescriptor& v, const engine::ConditionIndex& c) const {
+    const engine::ConditionGrid g = store.spec().grid();
+    if (v.scope == Scope::hull) return c.hull;
+    return (c.hull * g.headings() + c.heading) * g.froude_numbers() + c.froude;
+  }
+
+  void load_state() {
+    done = store.read_done();
+    status = store.read_status();
+    const engine::ConditionGrid g = store.spec().grid();
+    written.assign(store.variables().size(), {});
+    for (std::size_t i = 0; i < store.variables().size(); ++i) {
+      const auto& var = store.variables()[i];
+      const VariableDescriptor& v = *var.descriptor;
+      if (v.scope == Scope::condition) continue;
+      const std::size_t keys =
+          v.scope == Scope::hull ? g.hulls() : g.hulls() * g.headings() * g.froude_numbers();
+      written[i].assign(keys, 0);
+      // A slab holds data where any value differs from the fill (NaN).
+      for (std::size_t id = 0; id < g.size(); ++id) {
+        if (!done[id]) continue;
+        const engine::ConditionIndex c = g.index(id);
+        const std::size_t key = scope_key(v, c);
+        if (written[i][key]) continue;
+        std::vector<hsize_t> start, count;
+        store.slab(var, c, start, count);
+        std::vector<double> values(store.slab_size(var, c.hull));
+        h5::read_slab(var.dataset(c.hull), H5T_NATIVE_DOUBLE, start, count, values.data(),
+                      {store.path(), var.path(c.hull)});
+        for (double x : values) {
+          if (!std::isnan(x)) {
+            written[i][key] = 1;
+            break;
+          }
+        }
+      }
+    }
+  }
+
+  void commit(std::size_t hull_index, const engine::ConditionResult& r) {
+    const StoreSpec& spec = store.spec();
+    const engine::ConditionGrid g = spec.grid();
+    const std::string& file = store.path();
+    const std::string id_text = "condition " + std::to_string(r.condition_id);
+    if (r.condition_id >= g.size()) {
+      throw StoreError(file, "",
+                       id_text + " is outside the store's " + std::to_string(g.size()) + " conditions");
+    }
+    const engine::ConditionIndex c = g.index(r.condition_id);
+    if (c.hull != hull_index) {
+      throw StoreError(file, "",
+                       id_text + " belongs to hull " + std::to_string(c.hull) + ", not to hull " +
+                           std::to_string(hull_index));
+    }
+    if (!same_axis_value(r.condition.heading_deg, spec.headings_deg[c.heading]) ||
+        !same_axis_value(r.condition.froude_number, spec.froude_numbers[c.froude]) ||
+        !same_axis_value(r.condition.wave_steepness, spec.wave_steepness[c.steepness])) {
+      throw StoreError(file, "", id_text + " has heading/Fn/steepness that do not match the store's axes");
+    }
+    if (done[r.condition_id]) throw StoreError(file, "/done", id_text + " is already committed");
+
+    // Gather and check every slab before touching the file.
+    struct Pending {
+      std::size_t variable;
+      std::vector<double> values;
+      std::string text;
+    };
+    std::vector<Pending> pending;
+    for (std::size_t i = 0; i < store.variables().size(); ++i) {
+      const auto& var = store.variables()[i];
+      const VariableDescriptor& v = *var.descriptor;
+      Pending p{i, {}, {}};
+      if (v.type == h5::ElementType::text) {
+        p.text = v.text ? v.text(r) : std::string();
+        pending.push_back(std::move(p));
+        continue;
+      }
+      p.values = v.values(r);
+      const std::size_t expected = store.slab_size(var, c.hull);
+      if (v.scope != Scope::condition) {
+        // Written once, from the first condition that carries data.
+        if (p.values.empty() || written[i][scope_key(v, c)]) continue;
+      }
+      if (p.values.empty()) p.values.assign(expected, v.fill);
+      if (p.values.size() != expected) {
+        throw StoreError(file, var.path(c.hull),
+                         id_text + ": " + std::to_string(p.values.size()) +
+                             " values, but the variable holds " + std::to_string(expected) +
+                             " per condition");
+      }
+      pending.push_back(std::move(p));
+    }
+
+    touched_file = true;
+    for (const Pending& p : pending) {
+      const auto& var = store.variables()[p.variable];
+      std::vector<hsize_t> start, count;
+      store.slab(var, c, start, count);
+      const h5::Where w{file, var.path(c.hull)};
+      if (var.descriptor->type == h5::ElementType::text) {
+        h5::write_string_slab(var.dataset(c.hull), start, count, {p.text}, w);
+      } else {
+        h5::write_slab(var.dataset(c.hull), H5T_NATIVE_DOUBLE, start, count, p.values.data(), w);
+      }
+    }
+    store.flush();
+    const std::uint8_t one = 1;
+    h5::write_slab(store.done_dataset(), H5T_NATIVE_UINT8, {c.hull, c.heading, c.froude, c.steepness},
+                   {1, 1, 1, 1}, &one, {file, "/done"});
+    store.flush();
+    done[r.condition_id] = 1;
+    status[r.condition_id] = static_cast<std::int8_t>(r.status);
+    for (const Pending& p : pending) {
+      const VariableDescriptor& v = *store.variables()[p.variable].descriptor;
+      if (v.scope != Scope::condition) written[p.variable][scope_key(v, c)] = 1;
+    }
+    dirty_since_fsync = true;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_fsync >= options.fsync_interval) {
+      store.fsync();
+      last_fsync = now;
+      dirty_since_fsync = false;
+    }
+  }
+};
+
+StoreWriter::StoreWriter(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+StoreWriter::StoreWriter(StoreWriter&&) noexcept = default;
+StoreWriter& StoreWriter::operator=(StoreWriter&&) noexcept = default;
+
+StoreWriter::~StoreWriter() {
+  if (!impl_) return;
+  try {
+    close();
+  } catch (...) {  // NOLINT(bugprone-empty-catch): a destructor must not throw; close() reports
+  }
+}
+
+StoreWriter StoreWriter::create(const std::string& path, const StoreSpec& spec, bool overwrite,
+                                WriterOptions options) {
+  auto impl = std::make_unique<Impl>(detail::OpenStore::create(path, spec, overwrite), options);
+  impl->load_state();
+  impl->store.fsync();
+  return StoreWriter(std::move(impl));
+}
+
+StoreWriter StoreWriter::resume(const std::string& path, const ResumeExpectation& expected,
+                                WriterOptions options) {
+  auto impl = std::make_unique<Impl>(
+      detail::OpenStore::open(path, detail::Access::read_write, detail::kResumeAdvice), options);
+  const StoreSpec& spec = impl->store.spec();
+  std::vector<std::string> mismatches;
+  if (!expected.config_sha256.empty() && expected.config_sha256 != spec.config_sha256) {
+    mismatches.push_back(
+        "the sweep config differs from the one the store was made with (config_sha256 stored " +
+        short_hash(spec.config_sha256) + ", now " + expected.config_sha256 + ")");
+  }
+  for (const auto& [name, sha] : expected.hull_sha256) {
+    const HullInfo* found = nullptr;
+    for (const HullInfo& h : spec.hulls)
+      if (h.name == name) found = &h;
+    if (found == nullptr) {
+      mismatches.push_back("hull '" + name + "' is not in the store");
+    } else if (!sha.empty() && sha != found->input_sha256) {
+      mismatches.push_back("hull '" + name + "': its input file " + found->input_file +
+                           " changed (sha256 stored " + short_hash(found->input_sha256) + ", now " + sha +
+                           ")");
+    }
+  }
+  if (!mismatches.empty() && !expected.force) {
+    std::string message = "refusing to resume:";
+    for (const std::string& m : mismatches) message += "\n  " + m;
+    message +=
+        "\n  (--force resumes anyway, keeping the store's axes and hulls; or delete the store and rerun "
+        "without "
+        "--resume)";
+    throw StoreError(path, "/", message);
+  }
+  impl->forced = mismatches;
+  impl->load_state();
+  return StoreWriter(std::move(impl));
+}
+
+void StoreWriter::write(std::size_t hull_index, const engine::ConditionResult& result) {
+  Impl& m = *impl_;
+  if (m.closed) throw StoreError(m.store.path(), "", "the store writer is closed");
+  if (!m.failure.empty()) {
+    throw StoreError(m.store.path(), "",
+                     "an earlier write failed, so the store accepts no more (" + m.failure +
+                         "); fix the cause and rerun with --resume");
+  }
+  m.touched_file = false;
+  try {
+    m.commit(hull_index, result);
+  } catch (const StoreError& e) {
+    // A rejected result (wrong sizes or id) did not touch the file; a failure after the first
+    // write leaves the file in an unknown state, so the writer takes no more.
+    if (m.touched_file) m.failure = e.what();
+    throw;
+  }
+}
+
+void StoreWriter::add_hull_table(std::size_t hull_index, const HullTable& table) {
+  Impl& m = *impl_;
+  if (m.closed) throw StoreError(m.store.path(), "", "the store writer is closed");
+  detail::create_hull_table(m.store, hull_index, table);
+  m.store.flush();
+  m.store.mutable_spec().hulls[hull_index].tables.push_back(table);
+}
+
+const StoreSpec& StoreWriter::spec() const { return impl_->store.spec(); }
+engine::ConditionGrid StoreWriter::grid() const { return impl_->store.spec().grid(); }
+const std::vector<std::uint8_t>& StoreWriter::done() const { return impl_->done; }
+const std::vector<std::int8_t>& StoreWriter::status() const { return impl_->status; }
+const std::vector<std::string>& StoreWriter::forced_mismatches() const { return impl_->forced; }
+const std::string& StoreWriter::path() const { return impl_->store.path(); }
+
+std::vector<std::size_t> StoreWriter::pending() const {
+  std::vector<std::size_t> ids;
+  for (std::size_t id = 0; id < impl_->done.size(); ++id)
+    if (!impl_->done[id]) ids.push_back(id);
+  return ids;
+}
+
+void StoreWriter::close() {
+  if (!impl_ || impl_->closed) return;
+  Impl& m = *impl_;
+  m.closed = true;
+  if (m.failure.empty()) {
+    m.store.flush();
+    m.store.fsync();
+  }
+  m.store.close();
+}
+
+}  // namespace seasweep::io

@@ -1,0 +1,73 @@
+#pragma once
+// The one serial HDF5 writer of a sweep (engine::ResultSink), and resuming an existing store.
+// Commit protocol per condition (docs/store-schema.md): write its chunks -> H5Fflush -> done = 1
+// -> H5Fflush; fsync(2) every `fsync_interval` and at close. A failed write never sets done, and
+// after any failure the writer refuses further writes.
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/sweep/result_sink.hpp"
+#include "io/store/schema.hpp"
+
+namespace seasweep::io {
+
+struct WriterOptions {
+  // fsync the file at most this often (and always at close); zero: after every condition.
+  std::chrono::milliseconds fsync_interval{5000};
+};
+
+// What a resumed store must match. Empty config_sha256 / hull hashes are not checked.
+struct ResumeExpectation {
+  std::string config_sha256;
+  std::vector<std::pair<std::string, std::string>> hull_sha256;  // (hull name, sha256 of its input file)
+  bool force = false;  // --force: accept mismatches (the store's own axes and hulls are kept)
+};
+
+class StoreWriter final : public engine::ResultSink {
+ public:
+  // Creates a new store at `path` (every object up front). Refuses an existing file unless
+  // `overwrite`.
+  static StoreWriter create(const std::string& path, const StoreSpec& spec, bool overwrite = false,
+                            WriterOptions options = {});
+  // Opens an existing store read-write after checking it against `expected`: a config or hull
+  // hash mismatch is a StoreError naming what differs (unless expected.force); a store that cannot
+  // be opened is a StoreError with recovery advice.
+  static StoreWriter resume(const std::string& path, const ResumeExpectation& expected,
+                            WriterOptions options = {});
+
+  StoreWriter(StoreWriter&&) noexcept;
+  StoreWriter& operator=(StoreWriter&&) noexcept;
+  ~StoreWriter() override;  // closes (with a final fsync) if close() was not called; errors ignored
+
+  // engine::ResultSink: commits one condition. Throws StoreError on any failure (done stays 0).
+  void write(std::size_t hull_index, const engine::ConditionResult& result) override;
+
+  // Adds a per-hull table (e.g. `sections`) to /hulls/<name>/<table.group>/, then flushes.
+  void add_hull_table(std::size_t hull_index, const HullTable& table);
+
+  const StoreSpec& spec() const;
+  engine::ConditionGrid grid() const;
+  // Per condition id: 1 if committed (in the file or by this writer).
+  const std::vector<std::uint8_t>& done() const;
+  // The status stored for each condition id (0 where not committed).
+  const std::vector<std::int8_t>& status() const;
+  // Condition ids whose done is 0, ascending: what a resumed sweep must compute.
+  std::vector<std::size_t> pending() const;
+  // Resume notes: the mismatches that --force accepted (empty otherwise).
+  const std::vector<std::string>& forced_mismatches() const;
+  const std::string& path() const;
+
+  // Flushes, fsyncs and closes; throws StoreError on failure. Idempotent.
+  void close();
+
+ private:
+  struct Impl;
+  explicit StoreWriter(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace seasweep::io
