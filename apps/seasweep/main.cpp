@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   apps::add_sweep_command(app);
   apps::add_inspect_command(app);
   apps::add_merge_command(app);
+  apps::add_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

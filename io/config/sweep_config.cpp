@@ -149,6 +149,19 @@ SweepConfig read_sweep_config(const std::string& path) {
       }
       if (!c.irregular) n->problem("irregular_frequencies", "found '" + *irr + "'; expected \"lid\", \"interpolate\" or \"none\"");
     }
+    if (auto lin = n->string("roll_linearisation", false)) {
+      if (*lin == "smp") c.solve_options.roll_linearisation = engine::RollLinearisation::smp_maximum;
+      else if (*lin == "per-frequency") c.solve_options.roll_linearisation = engine::RollLinearisation::per_frequency;
+      else n->problem("roll_linearisation", "found '" + *lin + "'; expected \"smp\" or \"per-frequency\"");
+    }
+    if (auto tol = n->number("roll_tolerance_deg", false)) {
+      if (!(*tol > 0.0)) n->problem("roll_tolerance_deg", "expected a tolerance > 0 degrees");
+      c.solve_options.roll_tolerance = *tol * M_PI / 180.0;
+    }
+    if (auto it = n->integer("roll_max_iterations", false)) {
+      if (*it < 1) n->problem("roll_max_iterations", "expected at least 1");
+      c.solve_options.roll_max_iterations = static_cast<int>(*it);
+    }
     if (auto low = n->number("low_encounter_frequency", false)) {
       if (!(*low > 0.0)) n->problem("low_encounter_frequency", "expected a threshold > 0 (nondimensional omega_e sqrt(L/g))");
       c.solve_options.low_encounter_frequency = *low;

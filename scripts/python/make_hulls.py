@@ -2,6 +2,7 @@
 """Generates the sample hulls in configs/hulls/ as SeaSweep TOML files.
 
   wigley-1..4.toml  Journee (1992) Wigley I-IV, from the hull formula (81 stations x 33 offsets)
+  wigley-1-41.toml  Wigley I with 41 stations x 17 offsets (the benchmark hull)
   box-barge.toml    a 100 m x 20 m x 5 m box with uniform sectional mass (loads-ready)
   series60-cb070.toml  the Series 60 CB 0.70 parent, from the non-dimensional offset table
 
@@ -102,7 +103,7 @@ def wigley_zb(alpha, lpp, beam, draft):
     return -m / wigley_volume(alpha, lpp, beam, draft)
 
 
-def make_wigley(out, model, n_stations, n_offsets):
+def make_wigley(out, model, n_stations, n_offsets, suffix=""):
     alpha, lpp, beam, draft = WIGLEY[model]
     volume = wigley_volume(alpha, lpp, beam, draft)
     zb = wigley_zb(alpha, lpp, beam, draft)
@@ -116,7 +117,7 @@ def make_wigley(out, model, n_stations, n_offsets):
                   "wavelength_ratios = " + arr([round(0.5 + 0.1 * i, 6) for i in range(26)])]
     options = ["loads = false", "end_terms = false", "transom_section = 0", 'irregular_frequencies = "lid"',
                'roll_damping = "none"']
-    write_toml(os.path.join(out, f"wigley-{model}.toml"), f"wigley-{model}",
+    write_toml(os.path.join(out, f"wigley-{model}{suffix}.toml"), f"wigley-{model}{suffix}",
                f"Wigley {roman} (Journee 1992), {n_stations} stations x {n_offsets} offsets", lpp, beam, FRESH_WATER,
                stations, mass, conditions, options)
 
@@ -245,6 +246,8 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     for model in WIGLEY:
         make_wigley(a.out, model, a.wigley_stations, a.wigley_offsets)
+    # The benchmark hull of issues #4 and #7: Wigley I with 41 stations.
+    make_wigley(a.out, 1, 41, 17, suffix="-41")
     make_box_barge(a.out)
     make_series60(a.out)
 

@@ -1,0 +1,135 @@
+// seasweep bench: the benchmarks of issues #4 and #7 (time per condition, sweep throughput).
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "apps/seasweep/commands.hpp"
+#include "apps/seasweep/sweep_execution.hpp"
+#include "engine/condition/solve_condition.hpp"
+#include "io/config/sweep_config.hpp"
+
+namespace seasweep::apps {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Time per condition (30 wavelengths) on one thread, split into interpolation of the section
+// table, assembly of coefficients and forces, and the 3x3 solves (issue #4).
+void condition_benchmark(const io::SweepConfig& config, int repeats) {
+  const std::vector<engine::ShipModel> ships = io::sweep_ships(config);
+  const Clock::time_point t0 = Clock::now();
+  const engine::PreparedHull hull = engine::prepare_hull(ships.front(), config.matrix, config.section_options);
+  const double table_seconds = since(t0);
+  double interpolation = 0.0, assembly = 0.0, solve = 0.0;
+  std::size_t conditions = 0;
+  for (int r = 0; r < repeats; ++r) {
+    for (double heading : config.matrix.headings_deg) {
+      for (double fn : config.matrix.froude_numbers) {
+        const engine::Condition c{heading, fn, config.matrix.wave_steepness.front()};
+        Clock::time_point t = Clock::now();
+        for (double ratio : config.matrix.wavelength_ratios) {
+          const double k = 2.0 * M_PI / (ratio * hull.model.lpp), w0 = std::sqrt(hull.model.gravity * k);
+          const double we = std::abs(w0 - k * fn * std::sqrt(hull.model.gravity * hull.model.lpp) * std::cos(heading * M_PI / 180.0));
+          for (std::size_t s = 0; s < hull.table.section_count(); ++s) {
+            const engine::SectionState st = hull.table.at(s, std::max(we, 1e-3));
+            if (st.omega < 0.0) std::printf(" ");  // keeps the call from being optimised away
+          }
+        }
+        interpolation += since(t);
+        t = Clock::now();
+        std::vector<std::string> warnings;
+        std::vector<engine::WavelengthState> states =
+            engine::assemble_wavelengths(hull.model, hull.table, c, config.matrix.wavelength_ratios, {}, warnings);
+        const double assembled = since(t);
+        t = Clock::now();
+        for (engine::WavelengthState& s : states) {
+          if (!s.computed) continue;
+          engine::solve_vertical(s);
+          engine::solve_lateral(s, 0.0);
+        }
+        solve += since(t);
+        assembly += assembled;
+        ++conditions;
+      }
+    }
+  }
+  // assemble_wavelengths interpolates the table itself; the assembly share is what remains.
+  assembly -= interpolation;
+  const double per = 1e3 / static_cast<double>(conditions);
+  std::printf("condition benchmark: %s, %zu sections, %zu wavelengths, 1 thread\n", ships.front().hull.name().c_str(),
+              hull.table.section_count(), config.matrix.wavelength_ratios.size());
+  std::printf("  section table: %.2f s (serial)\n", table_seconds);
+  std::printf("  per condition: %.2f ms = interpolation %.2f ms + assembly %.2f ms + solve %.3f ms (%zu conditions timed)\n",
+              (interpolation + assembly + solve) * per, interpolation * per, assembly * per, solve * per, conditions);
+}
+
+double peak_rss_mib() {
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;  // Linux reports KiB
+}
+
+class NullSink : public engine::ResultSink {
+ public:
+  void write(std::size_t, const engine::ConditionResult&) override {}
+};
+
+// Conditions per second through the whole engine at 1 and 2 threads, with the time split and the
+// store size (issue #7).
+void sweep_benchmark(const io::SweepConfig& config, const std::string& folder, int max_threads) {
+  std::printf("sweep benchmark: %zu hulls x %zu headings x %zu Froude numbers x %zu steepnesses = %zu conditions, %zu wavelengths\n",
+              config.hulls.size(), config.matrix.headings_deg.size(), config.matrix.froude_numbers.size(),
+              config.matrix.wave_steepness.size(),
+              config.hulls.size() * config.matrix.headings_deg.size() * config.matrix.froude_numbers.size() *
+                  config.matrix.wave_steepness.size(),
+              config.matrix.wavelength_ratios.size());
+  double one_thread = 0.0;
+  for (int threads = 1; threads <= max_threads; threads *= 2) {
+    const std::string store = (std::filesystem::path(folder) / ("bench-" + std::to_string(threads) + ".h5")).string();
+    io::SweepRequest request;
+    request.store = store;
+    request.overwrite = true;
+    request.threads = threads;
+    const io::SweepOutcome out = io::run_sweep_to_store(config, request);
+    const engine::SweepSummary& s = out.summary;
+    const double rate = s.written / s.wall_seconds;
+    if (threads == 1) one_thread = rate;
+    std::printf("  %d thread%s: %.2f conditions/s (%.2f s wall; section tables %.2f s, conditions %.2f s worker time, writer %.3f s)%s\n",
+                threads, threads == 1 ? " " : "s", rate, s.wall_seconds, s.section_seconds, s.solve_seconds, s.write_seconds,
+                threads > 1 ? (", speed-up " + std::to_string(rate / one_thread).substr(0, 4)).c_str() : "");
+    std::printf("    store %s: %.2f MiB\n", store.c_str(), std::filesystem::file_size(store) / 1048576.0);
+    std::filesystem::remove(store);
+  }
+  std::printf("  peak RSS: %.1f MiB\n", peak_rss_mib());
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  struct Options {
+    std::string config;
+    std::string kind = "all";
+    std::string folder = std::filesystem::temp_directory_path().string();
+    int threads = 2;
+    int repeats = 3;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("bench", "Benchmarks: time per condition and sweep throughput (not a test)");
+  cmd->add_option("config", o->config, "Sweep config to benchmark")->required();
+  cmd->add_option("--kind", o->kind, "What to time")->check(CLI::IsMember({"all", "condition", "sweep"}))->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Largest thread count for the sweep benchmark (1, 2, 4, ...)")->capture_default_str();
+  cmd->add_option("--repeats", o->repeats, "Repetitions of the condition benchmark")->capture_default_str();
+  cmd->add_option("--dir", o->folder, "Where the benchmark stores go (removed afterwards)")->capture_default_str();
+  cmd->footer("Example:\n  seasweep bench configs/sweeps/90-benchmark.toml --threads 2");
+  cmd->callback([o] {
+    const io::SweepConfig config = io::read_sweep_config(o->config);
+    if (o->kind != "sweep") condition_benchmark(config, o->repeats);
+    if (o->kind != "condition") sweep_benchmark(config, o->folder, o->threads);
+  });
+}
+
+}  // namespace seasweep::apps
