@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "apps/seasweep/commands.hpp"
+#include "apps/seasweep/json.hpp"
 #include "engine/hull/hydrostatics.hpp"
 #include "io/hull_file.hpp"
 
@@ -43,21 +44,6 @@ std::vector<Row> rows(const engine::Hydrostatics& h) {
           {"zg", "zG (above waterline)", "m", h.zg},
           {"draft", "draft", "m", h.draft},
           {"origin_from_fp", "origin aft of FP", "m", h.origin_from_fp}};
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-std::string json_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
 }
 
 void run(const HydrostaticsOptions& o) {

@@ -4,28 +4,15 @@
 #include <memory>
 
 #include "apps/seasweep/commands.hpp"
+#include "apps/seasweep/json.hpp"
 #include "io/store/reader.hpp"
 
 namespace seasweep::apps {
 namespace {
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-template <class T>
-std::string json_array(const std::vector<T>& v) {
+std::string json_array(const std::vector<double>& v) {
   std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", static_cast<double>(v[i]));
-    s += (i ? ", " : "") + std::string(buf);
-  }
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + json_number(v[i]);
   return s + "]";
 }
 
