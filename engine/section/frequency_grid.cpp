@@ -26,7 +26,6 @@ std::vector<double> default_frequency_grid(double min_omega, double max_omega, i
 std::vector<double> frequency_grid_from_card21(int nfr, double omin, double omax, double lpp, double gravity,
                                                double min_omega, double max_omega) {
   if (!(lpp > 0.0 && gravity > 0.0)) throw ModelError("Lpp", "must be > 0");
-  if (nfr > 40) throw ModelError("NFR", "must be <= 40 (Data Card Set 21), got " + std::to_string(nfr));
   const double scale = std::sqrt(gravity / lpp);  // omega = omega' sqrt(g/Lpp)
   const std::vector<double> fallback =
       default_frequency_grid(min_omega, max_omega, nfr > 0 ? std::max(nfr, 4) : kDefaultFrequencyCount);
