@@ -4,7 +4,7 @@
 
 namespace seasweep::engine {
 
-inline constexpr int kDefaultFrequencyCount = 40;       // SMP allows NFR <= 40 (Data Card Set 21)
+inline constexpr int kDefaultFrequencyCount = 40;  // SMP allowed NFR <= 40 (Data Card Set 21); the limit is lifted
 inline constexpr double kDefaultFrequencyMargin = 1.2;  // grid reaches omega_min/1.2 .. 1.2 omega_max
 // Lowest grid frequency as a fraction of the highest when the sweep reaches omega_e -> 0.
 inline constexpr double kLowestFrequencyFraction = 0.02;
