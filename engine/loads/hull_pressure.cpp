@@ -1,0 +1,177 @@
+#include "engine/loads/hull_pressure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "engine/errors.hpp"
+#include "engine/hull/section_shape.hpp"
+#include "engine/loads/section_diffraction.hpp"
+#include "engine/loads/sectional_excitation.hpp"
+
+namespace seasweep::engine {
+namespace {
+
+using cd = std::complex<double>;
+
+// The 2-D potentials per unit velocity and the diffraction potential at one point of a station,
+// on the side of the point (port values already mirrored).
+struct StationPotentials {
+  cd sway, heave, roll, diffraction;
+};
+StationPotentials operator-(const StationPotentials& a, const StationPotentials& b) {
+  return {a.sway - b.sway, a.heave - b.heave, a.roll - b.roll, a.diffraction - b.diffraction};
+}
+StationPotentials operator*(const StationPotentials& p, double f) {
+  return {p.sway * f, p.heave * f, p.roll * f, p.diffraction * f};
+}
+
+// The value at relative position t in [0, 1] of the point index of a station with `count`
+// offsets: the n-th offset when the counts agree, linear in the index otherwise.
+template <class Value>
+StationPotentials at_relative_index(std::size_t count, double t, Value value) {
+  const double u = t * static_cast<double>(count - 1);
+  const std::size_t i = std::min(static_cast<std::size_t>(std::floor(u)), count - 1);
+  if (i + 1 >= count) return value(count - 1);
+  const double f = u - static_cast<double>(i);
+  const StationPotentials a = value(i), b = value(i + 1);
+  return {a.sway * (1.0 - f) + b.sway * f, a.heave * (1.0 - f) + b.heave * f, a.roll * (1.0 - f) + b.roll * f,
+          a.diffraction * (1.0 - f) + b.diffraction * f};
+}
+
+}  // namespace
+
+std::vector<PressurePoint> pressure_points(const StripModel& model, const Hull& hull,
+                                           const std::vector<int>& sections) {
+  const std::size_t ns = hull.strips().size();
+  std::vector<PressurePoint> out;
+  std::vector<bool> seen(ns, false);
+  for (int section : sections) {
+    if (section < 1 || static_cast<std::size_t>(section) > ns) {
+      throw ModelError("pressure_sections", "section " + std::to_string(section) +
+                                                " is not one of the sections 1.." + std::to_string(ns));
+    }
+    const std::size_t s = static_cast<std::size_t>(section - 1);
+    if (seen[s])
+      throw ModelError("pressure_sections", "section " + std::to_string(section) + " is given twice");
+    seen[s] = true;
+    const Station& st = hull.stations()[hull.strips()[s].station];
+    const double x = st.x_from_fp - model.hydrostatics.origin_from_fp;
+    for (bool port : {false, true}) {
+      for (std::size_t i = 0; i < st.offsets.size(); ++i) {
+        const Point2 p = st.offsets[i];
+        if (port && !(p.y > 0.0)) continue;
+        out.push_back({s, i, port, x, port ? -p.y : p.y, p.z});
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<PointPressure> hull_pressures(const StripModel& model, const Hull& hull,
+                                          const SectionTable& table, const WavelengthState& state,
+                                          const std::vector<PressurePoint>& points,
+                                          const PressureOptions& options) {
+  if (!state.computed) {
+    const cd nan(std::nan(""), std::nan(""));
+    return std::vector<PointPressure>(points.size(), PointPressure{nan, nan, nan, nan});
+  }
+  const std::vector<Strip>& strips = hull.strips();
+  const std::size_t ns = strips.size();
+  if (state.sections.size() != ns) throw ModelError("section states", "one per strip is needed");
+  const double rho = model.density, g = model.gravity, origin = model.hydrostatics.origin_from_fp;
+  const double omega = state.wave.encounter_frequency, inflow = state.speed;  // W_x = +V (P-frame)
+  const cd iw(0.0, omega), speed_term = inflow / iw;
+  const IncidentWave& wave = state.wave;
+  const Vector6cd& eta = state.eta;
+  const bool strip_diffraction = options.diffraction == DiffractionPressure::strip;
+  const auto station_x = [&](std::size_t station) { return hull.stations()[station].x_from_fp - origin; };
+  const auto wave_phase = [&](double x) { return std::exp(cd(0.0, -wave.kx * x)); };
+
+  // Diffraction potentials at the starboard offsets and then at their mirror images, per strip.
+  std::map<std::size_t, std::vector<cd>> diffraction;
+  const auto diffraction_of = [&](std::size_t s) -> const std::vector<cd>& {
+    auto it = diffraction.find(s);
+    if (it == diffraction.end()) {
+      const Station& st = hull.stations()[strips[s].station];
+      std::vector<Point2> at = st.offsets;
+      for (const Point2& p : st.offsets) at.push_back({-p.y, p.z});
+      it = diffraction
+               .emplace(s, diffraction_potential(st.offsets, st.kind, wave, rho, g, options.close_fit, at))
+               .first;
+    }
+    return it->second;
+  };
+
+  // Potentials at the relative point position t of the station of strip s, on one side; the
+  // diffraction potential with its phase exp(-i k_x x) (strip-theory-stf.md §4).
+  const auto potentials = [&](std::size_t s, double t, bool port) {
+    const std::vector<ModePotentials>& offs = state.sections[s].offset_potentials;
+    const double eps = port ? -1.0 : 1.0;  // psi(-y, z) = eps psi(y, z): +1 heave, -1 sway and roll
+    const std::vector<cd>* d = strip_diffraction ? &diffraction_of(s) : nullptr;
+    const cd phase = wave_phase(station_x(strips[s].station));
+    return at_relative_index(offs.size(), t, [&](std::size_t i) {
+      const cd dif = d ? (*d)[port ? offs.size() + i : i] * phase : cd(0.0);
+      return StationPotentials{eps * offs[i].sway, offs[i].heave, eps * offs[i].roll, dif};
+    });
+  };
+
+  // Uniform option: p_D = f^D_3 / B per section (pressure.md §2, option 1).
+  std::vector<cd> d3;  // D_3 / (i w) at the station of each strip, with its phase
+  if (!strip_diffraction) {
+    const std::vector<SectionalExcitation> e = sectional_excitation(table, state.sections, wave, rho, g);
+    for (std::size_t s = 0; s < ns; ++s)
+      d3.push_back(e[s].diffraction_heave * wave_phase(station_x(strips[s].station)) / iw);
+  }
+
+  std::vector<PointPressure> out;
+  out.reserve(points.size());
+  for (const PressurePoint& pt : points) {
+    const std::size_t s = pt.strip, station = strips.at(s).station;
+    const Station& st = hull.stations()[station];
+    const double t = st.offsets.size() > 1
+                         ? static_cast<double>(pt.offset) / static_cast<double>(st.offsets.size() - 1)
+                         : 0.0;
+    const double x = station_x(station), x_fwd = station_x(station - 1), x_aft = station_x(station + 1);
+    const bool transom = model.transom_strip && *model.transom_strip == s;
+    // Central differences between the neighbouring stations: the end stations carry no section
+    // (zero potential); across the transom the strip's own section continues (no jump).
+    const StationPotentials here = potentials(s, t, pt.port);
+    const StationPotentials fwd = s > 0 ? potentials(s - 1, t, pt.port) : StationPotentials{};
+    StationPotentials aft = s + 1 < ns ? potentials(s + 1, t, pt.port) : StationPotentials{};
+    if (transom) aft = {here.sway, here.heave, here.roll, here.diffraction * wave_phase(x_aft - x)};
+    const StationPotentials dx = (aft - fwd) * (1.0 / (x_aft - x_fwd));
+
+    PointPressure p;
+    // pressure.md §2: the incident wave and the hydrostatic part due to the motion.
+    p.incident =
+        rho * g * std::exp(wave.wavenumber * pt.z) * std::exp(cd(0.0, -(wave.kx * pt.x + wave.ky * pt.y)));
+    p.hydrostatic = -rho * g * (eta(2) + pt.y * eta(3) - pt.x * eta(4));
+    // pressure.md §2: p_k = -rho [(i w p_k + W p_k') phi0_J + W p_k d(phi0_J)/dx], phi0 = i w psi,
+    // p5 = -x - W/(i w), p6 = x + W/(i w).
+    const auto mode = [&](cd pk, double dpk, cd psi, cd dpsi) {
+      return -rho * ((iw * pk + inflow * dpk) * iw * psi + inflow * pk * iw * dpsi);
+    };
+    const cd p5 = -x - speed_term, p6 = x + speed_term;
+    p.radiation = mode(1.0, 0.0, here.sway, dx.sway) * eta(1) +
+                  mode(1.0, 0.0, here.heave, dx.heave) * eta(2) +
+                  mode(1.0, 0.0, here.roll, dx.roll) * eta(3) +
+                  mode(p5, -1.0, here.heave, dx.heave) * eta(4) + mode(p6, 1.0, here.sway, dx.sway) * eta(5);
+    if (strip_diffraction) {
+      p.diffraction =
+          -rho * (iw * here.diffraction + inflow * dx.diffraction);  // p = -rho (i w + W d/dx) phi_D
+    } else {
+      const double beam = 2.0 * section_properties(st.offsets, st.kind).half_beam;
+      const cd d_fwd = s > 0 ? d3[s - 1] : cd(0.0);
+      const cd d_aft = transom ? d3[s] * wave_phase(x_aft - x) : (s + 1 < ns ? d3[s + 1] : cd(0.0));
+      const cd force =
+          iw * d3[s] + inflow * (d_aft - d_fwd) / (x_aft - x_fwd);  // f^D_3 = D_3 + W d(D_3/(i w))/dx
+      p.diffraction = beam > 0.0 ? force / beam : cd(0.0);
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace seasweep::engine
