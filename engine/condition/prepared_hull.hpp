@@ -17,6 +17,12 @@ struct PreparedHull {
   // The file's own conditions and roll inputs: THMD (Set 31) and the Set 32 columns are indexed by them.
   ConditionMatrix own_conditions;
   RollDampingInput roll_input;
+  // For the loads and pressures (engine/loads): the geometry, the sectional masses (empty for
+  // whole-ship mass data), the Set 29 sections and the close-fit options the table was built with.
+  Hull hull;
+  std::vector<SectionMass> section_masses;
+  std::vector<int> pressure_sections;
+  CloseFitOptions close_fit;
 };
 
 // The section-table builder for `ship` and `conditions` (the grid from Data Card Set 21 or the
@@ -25,8 +31,9 @@ struct PreparedHull {
 SectionTableBuilder section_table_builder(const ShipModel& ship, const ConditionMatrix& conditions,
                                           const CloseFitOptions& options = {});
 
-// Everything else of the prepared hull around a built table. Throws ModelError.
-PreparedHull make_prepared_hull(const ShipModel& ship, SectionTable table);
+// Everything else of the prepared hull around a built table (`options`: those given to
+// section_table_builder). Throws ModelError.
+PreparedHull make_prepared_hull(const ShipModel& ship, SectionTable table, const CloseFitOptions& options = {});
 
 // Serial convenience for single runs and tests.
 PreparedHull prepare_hull(const ShipModel& ship, const ConditionMatrix& conditions, const CloseFitOptions& options = {});

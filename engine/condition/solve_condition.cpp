@@ -72,6 +72,22 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
     const double wave_slope = M_PI / condition.wave_steepness;  // k zeta_a = pi / (lambda/H)
     r.roll = iterate_roll(states, hull.roll_damping ? &*hull.roll_damping : nullptr, wave_slope, froude_index, roll, r.warnings);
 
+    // Shears per rho g zeta_a B Lpp, moments per rho g zeta_a B Lpp^2, pressure per rho g zeta_a (conventions.md).
+    const StripModel& m = hull.model;
+    const double rho_g = m.density * m.gravity, shear_scale = rho_g * m.beam * m.lpp, moment_scale = shear_scale * m.lpp;
+    std::vector<PressurePoint> points;
+    if (options.loads) {
+      if (hull.section_masses.empty()) {
+        throw ModelError("loads", "need sectional mass data (Data Card Sets 10-14, IT = 0; [mass] kind = \"sectional\" in TOML)");
+      }
+      r.n_cuts = hull.hull.cuts_from_fp().size();
+      r.load.assign(nw * r.n_cuts * kLoadComponents, cd(std::nan(""), std::nan("")));
+    }
+    if (options.pressures && !hull.pressure_sections.empty()) {
+      points = pressure_points(m, hull.hull, hull.pressure_sections);
+      r.n_pressure_points = points.size();
+      r.pressure.assign(nw * points.size(), cd(std::nan(""), std::nan("")));
+    }
     for (std::size_t w = 0; w < nw; ++w) {
       const WavelengthState& s = states[w];
       r.wave_frequency[w] = s.wave.wave_frequency;
@@ -81,6 +97,18 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
       if (!s.computed) continue;
       // Translations per wave amplitude, rotations per wave slope k zeta_a (zeta_a = 1 here).
       for (int j = 0; j < kDegreesOfFreedom; ++j) r.motion[w * kDegreesOfFreedom + j] = j < 3 ? s.eta(j) : s.eta(j) / s.wave.wavenumber;
+      if (options.loads) {
+        const SectionalLoads l = sectional_loads(m, hull.hull, hull.table, hull.section_masses, s, options.load_options);
+        for (std::size_t c = 0; c < r.n_cuts; ++c) {
+          for (int v = 0; v < kLoadComponents; ++v) {
+            r.load[(w * r.n_cuts + c) * kLoadComponents + v] = l.cuts[c](v) / (v <= kVerticalShear ? shear_scale : moment_scale);
+          }
+        }
+      }
+      if (!points.empty()) {
+        const std::vector<PointPressure> p = hull_pressures(m, hull.hull, hull.table, s, points, {options.diffraction_pressure, hull.close_fit});
+        for (std::size_t i = 0; i < points.size(); ++i) r.pressure[w * points.size() + i] = p[i].total() / rho_g;
+      }
     }
     const std::size_t flagged = std::count(r.low_encounter_frequency.begin(), r.low_encounter_frequency.end(), 1);
     if (flagged > 0) {
@@ -99,7 +127,9 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
     r.status = ConditionStatus::internal_error;
     r.message = e.what();
   }
-  if (static_cast<int>(r.status) < 0) std::fill(r.motion.begin(), r.motion.end(), cd(std::nan(""), std::nan("")));
+  if (static_cast<int>(r.status) < 0) {
+    for (auto* v : {&r.motion, &r.load, &r.pressure}) std::fill(v->begin(), v->end(), cd(std::nan(""), std::nan("")));
+  }
   return r;
 }
 

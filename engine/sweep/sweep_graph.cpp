@@ -117,7 +117,7 @@ SweepSummary run_sweep(const SweepPlan& plan, ResultSink& sink, const SweepContr
         const std::size_t nf = builder.frequency_count();
         std::vector<SectionCell> cells(builder.section_count() * nf);
         oneapi::tbb::parallel_for(std::size_t{0}, cells.size(), [&](std::size_t c) { cells[c] = builder.solve_cell(c / nf, c % nf); });
-        out.prepared = std::make_shared<const PreparedHull>(make_prepared_hull(ship, builder.assemble(std::move(cells))));
+        out.prepared = std::make_shared<const PreparedHull>(make_prepared_hull(ship, builder.assemble(std::move(cells)), plan.section_options));
       } catch (const ModelError& e) {
         out.error = std::string("hull preparation: ") + e.what();
         out.error_status = ConditionStatus::invalid_input;

@@ -213,6 +213,11 @@ SweepConfig single_file_config(const std::string& hull_file, std::optional<doubl
                    "such ships from a sweep config or from separate files");
     }
   }
+  // A file's own Set 23 (ML = 2, IPRES = 1) asks for its loads and pressures.
+  for (const SweepHull& h : c.hulls) {
+    c.outputs.loads = c.outputs.loads || h.ship.model.options.loads;
+    c.outputs.pressures = c.outputs.pressures || !h.ship.model.options.pressure_sections.empty();
+  }
   check_hull_outputs(c, problems);
   problems.throw_if_any();
   c.store = (fs::path(hull_file).parent_path() / (c.name + ".h5")).string();

@@ -4,6 +4,8 @@
 #include <filesystem>
 
 #include "engine/hull/hydrostatics.hpp"
+#include "engine/loads/hull_pressure.hpp"
+#include "engine/strip/strip_model.hpp"
 #include "io/errors.hpp"
 #include "io/store/writer.hpp"
 
@@ -75,6 +77,13 @@ StoreSpec store_spec(const SweepConfig& config, const std::vector<engine::ShipMo
     const engine::ShipModel& m = ships[i];
     const engine::Hydrostatics hs = engine::compute_hydrostatics(m.hull, m.mass);
     spec.hulls.push_back(make_hull_info(config.hulls[i].name, m.title, config.hulls[i].file, config.hulls[i].file_sha256, m.hull, hs));
+    if (config.outputs.pressures) {
+      for (const engine::PressurePoint& p : engine::pressure_points(engine::make_strip_model(m), m.hull, m.options.pressure_sections)) {
+        spec.hulls.back().pressure_point_x.push_back(p.x);
+        spec.hulls.back().pressure_point_y.push_back(p.y);
+        spec.hulls.back().pressure_point_z.push_back(p.z);
+      }
+    }
   }
   if (!ships.empty()) {
     spec.gravity = ships.front().hull.gravity();
@@ -117,6 +126,8 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
   plan.matrix = config.matrix;
   plan.section_options = config.section_options;
   plan.solve_options = config.solve_options;
+  plan.solve_options.loads = config.outputs.loads;
+  plan.solve_options.pressures = config.outputs.pressures;
   const engine::ConditionGrid grid = plan.grid();
   outcome.total_conditions = grid.size();
   const std::vector<std::uint8_t> done = writer ? writer->done() : std::vector<std::uint8_t>(grid.size(), 0);
