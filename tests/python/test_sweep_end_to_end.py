@@ -89,5 +89,22 @@ class SweepEndToEnd(unittest.TestCase):
         self.assertEqual(s["pending"], 0)
 
 
+class LoadsThroughTheStore(unittest.TestCase):
+    def test_a_deck_with_loads_and_pressures_fills_them_in_the_store(self):
+        import h5py
+        folder = st.temp_dir("seasweep-loads-")
+        try:
+            store = os.path.join(folder, "barge.h5")
+            st.run(["run", os.path.join(st.SOURCE, "configs", "decks", "box-barge.dck"), "--out", store, "--no-tables", "-q"])
+            with h5py.File(store, "r") as f:
+                self.assertTrue((f["done"][()] == 1).all())
+                load, pressure = f["hulls/box-barge/load"][()], f["hulls/box-barge/pressure"][()]
+                self.assertEqual(load.shape[4:], (19, 5, 2))
+                self.assertTrue(np.isfinite(load).all() and np.isfinite(pressure).all())
+                self.assertEqual(pressure.shape[4], f["hulls/box-barge/pressure_point_x"].shape[0])
+        finally:
+            shutil.rmtree(folder, ignore_errors=True)
+
+
 if __name__ == "__main__":
     unittest.main()
