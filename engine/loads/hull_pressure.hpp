@@ -25,7 +25,7 @@ struct PressureOptions {
 
 // An offset point of a pressure section, program frame (m). The points of a section are its
 // starboard offsets in the manual's order, then the port mirror images of those off the
-// centreplane (y > 0), in the same order (docs/conventions-loads.md).
+// centreplane (y > 0), in the same order (docs/conventions.md).
 struct PressurePoint {
   std::size_t strip = 0;   // index in hull.strips() (section number - 1)
   std::size_t offset = 0;  // index in the station's offsets

@@ -1,7 +1,7 @@
 #pragma once
 // Wave-induced sectional loads V2..V6 of Salvesen, Tuck & Faltinsen (1970), eqs. 64-74, in the
 // program frame, for the part of the hull forward of each cut (docs/theory/sea-loads.md,
-// docs/conventions-loads.md). Computed once per wavelength, after the motions are solved.
+// docs/conventions.md). Computed once per wavelength, after the motions are solved.
 #include <Eigen/Core>
 #include <complex>
 #include <vector>

@@ -106,7 +106,7 @@ TEST(BoxBargeInLongHeadWaves, MidshipBendingMomentTendsToItsQuasiStaticValue) {
 
 TEST(BoxBargeWithACrestAmidships, IsHoggedWithPositiveV5) {
   // lambda = L with the crest at the origin (midship) at t = 0 and troughs at both ends: the forward
-  // part is held up by the aft part, a bow-up moment on it, V5 > 0 (docs/conventions-loads.md).
+  // part is held up by the aft part, a bow-up moment on it, V5 > 0 (docs/conventions.md).
   const test::LoadsCase& c = barge();
   const StripModel& m = c.prepared.model;
   const std::size_t mid = c.ship.hull.cuts_from_fp().size() / 2;
