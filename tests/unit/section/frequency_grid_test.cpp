@@ -30,7 +30,8 @@ TEST(Card21FrequencyGrid, IsUniformInTheNondimensionalFrequency) {
   EXPECT_NEAR(grid.front() * std::sqrt(lpp / g), 1.0, 1e-12);
   EXPECT_NEAR(grid.back() * std::sqrt(lpp / g), 5.0, 1e-12);
   EXPECT_NEAR(grid[1] - grid[0], grid[20] - grid[19], 1e-12);
-  EXPECT_THROW(frequency_grid_from_card21(41, 1.0, 5.0, lpp, g, 0.1, 1.0), ModelError);
+  // SMP's NFR <= 40 is lifted, like its other size limits.
+  EXPECT_EQ(frequency_grid_from_card21(60, 1.0, 5.0, lpp, g, 0.1, 1.0).size(), 60u);
 }
 
 TEST(Card21FrequencyGrid, SuppliesUndefinedFieldsFromTheDefaultRule) {
