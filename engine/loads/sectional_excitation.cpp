@@ -9,24 +9,6 @@ namespace {
 
 using cd = std::complex<double>;
 
-// Two-point Gauss-Legendre on each panel, the rule of engine/strip/exciting_forces.cpp: the loads
-// must integrate to the very forces the equations of motion use (sea-loads.md §5, condition 2).
-constexpr double kGaussNode = 0.57735026918962576451;
-
-// (e^u (u - 1) + 1) / u^2 by its series below |u| = 0.1 (as in exciting_forces.cpp).
-double height_kernel(double u) {
-  if (std::abs(u) < 0.1) {
-    double sum = 0.0, power = 1.0, factorial = 2.0;
-    for (int m = 2; m < 10; ++m) {
-      sum += (m - 1) * power / factorial;
-      power *= u;
-      factorial *= m + 1;
-    }
-    return sum;
-  }
-  return (std::exp(u) * (u - 1.0) + 1.0) / (u * u);
-}
-
 }  // namespace
 
 std::vector<SectionalExcitation> sectional_excitation(const SectionTable& table,
@@ -47,7 +29,7 @@ std::vector<SectionalExcitation> sectional_excitation(const SectionTable& table,
     for (std::size_t i = 0; i < panels.size(); ++i) {
       const Panel& p = panels[i];
       // strip-theory-stf.md §4: f^FK_J = -rho g int_C n_J e^{kz} e^{-i k_y y} dl, both sides.
-      for (double node : {-kGaussNode, kGaussNode}) {
+      for (double node : {-kPanelGaussNode, kPanelGaussNode}) {
         const double y = p.mid.y + 0.5 * node * p.length * p.tangent.y;
         const double z = p.mid.z + 0.5 * node * p.length * p.tangent.z;
         const double dl = 0.5 * p.length, decay = std::exp(k * z);

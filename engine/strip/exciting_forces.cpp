@@ -9,9 +9,6 @@ namespace {
 
 using cd = std::complex<double>;
 
-// Two-point Gauss-Legendre on [-1, 1]: exact for cubics; the panels are short against the wave.
-constexpr double kGaussNode = 0.57735026918962576451;
-
 // Sectional Froude-Krylov integrals over both sides of the contour, per unit rho g zeta_a, and the
 // section's area integral of exp(kz) cos(k_y y) for the surge force.
 struct SectionalFroudeKrylov {
@@ -20,25 +17,10 @@ struct SectionalFroudeKrylov {
   double area_height_weight = 0.0;  // int z e^{kz} cos(k_y y) dA
 };
 
-// (e^u (u - 1) + 1) / u^2 = sum_{m>=2} (m-1) u^(m-2) / m!, the z-antiderivative kernel of z e^{kz};
-// the series below |u| = 0.1 avoids the cancellation of the closed form (8 terms: error < 1e-17).
-double height_kernel(double u) {
-  if (std::abs(u) < 0.1) {
-    double sum = 0.0, power = 1.0, factorial = 2.0;
-    for (int m = 2; m < 10; ++m) {
-      sum += (m - 1) * power / factorial;
-      power *= u;
-      factorial *= m + 1;
-    }
-    return sum;
-  }
-  return (std::exp(u) * (u - 1.0) + 1.0) / (u * u);
-}
-
 SectionalFroudeKrylov froude_krylov_section(const std::vector<Panel>& panels, double k, double ky) {
   SectionalFroudeKrylov f;
   for (const Panel& p : panels) {
-    for (double node : {-kGaussNode, kGaussNode}) {
+    for (double node : {-kPanelGaussNode, kPanelGaussNode}) {
       const double y = p.mid.y + 0.5 * node * p.length * p.tangent.y;
       const double z = p.mid.z + 0.5 * node * p.length * p.tangent.z;
       const double dl = 0.5 * p.length, decay = std::exp(k * z);
@@ -126,6 +108,19 @@ WaveExcitation wave_excitation(const WaveExcitationInput& in) {
     }
   }
   return out;
+}
+
+double height_kernel(double u) {
+  if (std::abs(u) < 0.1) {  // 8 terms: error below 1e-17
+    double sum = 0.0, power = 1.0, factorial = 2.0;
+    for (int m = 2; m < 10; ++m) {
+      sum += (m - 1) * power / factorial;
+      power *= u;
+      factorial *= m + 1;
+    }
+    return sum;
+  }
+  return (std::exp(u) * (u - 1.0) + 1.0) / (u * u);
 }
 
 }  // namespace seasweep::engine

@@ -51,4 +51,12 @@ struct WaveExcitation {
 
 WaveExcitation wave_excitation(const WaveExcitationInput& input);
 
+// The quadrature the excitation uses, shared with the sectional loads so that they integrate to
+// the very forces of the equations of motion (sea-loads.md §5): two-point Gauss-Legendre per panel.
+inline constexpr double kPanelGaussNode = 0.57735026918962576451;
+
+// (e^u (u - 1) + 1) / u^2 = sum_{m>=2} (m-1) u^(m-2) / m!, the z-antiderivative kernel of z e^{kz}
+// (u = kz); the series below |u| = 0.1 avoids the cancellation of the closed form.
+double height_kernel(double u);
+
 }  // namespace seasweep::engine
