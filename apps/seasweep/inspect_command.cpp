@@ -28,7 +28,8 @@ void run(const std::string& path, bool json) {
     std::cout << "],\n  \"headings_deg\": " << json_array(spec.headings_deg) << ",\n  \"froude_numbers\": " << json_array(spec.froude_numbers)
               << ",\n  \"wave_steepness\": " << json_array(spec.wave_steepness)
               << ",\n  \"wavelength_ratios\": " << json_array(spec.wavelength_ratios) << ",\n  \"loads\": " << (s.loads ? "true" : "false")
-              << ",\n  \"pressures\": " << (s.pressures ? "true" : "false") << ",\n  \"conditions\": " << s.conditions
+              << ",\n  \"pressures\": " << (s.pressures ? "true" : "false")
+              << ",\n  \"coefficients\": " << (s.coefficients ? "true" : "false") << ",\n  \"conditions\": " << s.conditions
               << ",\n  \"done\": " << s.done << ",\n  \"ok\": " << s.ok << ",\n  \"warnings\": " << s.warnings
               << ",\n  \"failed\": " << s.failed << ",\n  \"pending\": " << s.pending << "\n}\n";
     return;
@@ -37,8 +38,9 @@ void run(const std::string& path, bool json) {
               static_cast<long long>(s.schema_version), s.config_sha256.c_str());
   std::printf("  hulls (%zu):", s.hulls.size());
   for (const std::string& h : s.hulls) std::printf(" %s", h.c_str());
-  std::printf("\n  axes: %zu headings x %zu Froude numbers x %zu wave steepnesses, %zu wavelength ratios%s%s\n", s.headings,
-              s.froude_numbers, s.steepnesses, s.wavelength_ratios, s.loads ? ", loads" : "", s.pressures ? ", pressures" : "");
+  std::printf("\n  axes: %zu headings x %zu Froude numbers x %zu wave steepnesses, %zu wavelength ratios%s%s%s\n", s.headings,
+              s.froude_numbers, s.steepnesses, s.wavelength_ratios, s.loads ? ", loads" : "", s.pressures ? ", pressures" : "",
+              s.coefficients ? ", coefficients" : "");
   std::printf("  conditions: %zu in all, %zu done (%zu ok, %zu with warnings, %zu failed), %zu pending\n", s.conditions, s.done, s.ok,
               s.warnings, s.failed, s.pending);
 }

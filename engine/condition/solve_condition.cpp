@@ -88,6 +88,21 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
       r.n_pressure_points = points.size();
       r.pressure.assign(nw * points.size(), cd(std::nan(""), std::nan("")));
     }
+    if (options.coefficients) {
+      constexpr std::size_t n = kDegreesOfFreedom * kDegreesOfFreedom;
+      r.added_mass.assign(nw * n, std::nan(""));
+      r.damping.assign(nw * n, std::nan(""));
+      r.excitation.assign(nw * kDegreesOfFreedom, cd(std::nan(""), std::nan("")));
+      r.viscous_roll_damping.assign(nw, std::nan(""));
+      r.restoring.resize(n);
+      r.mass_matrix.resize(n);
+      for (int i = 0; i < kDegreesOfFreedom; ++i) {
+        for (int j = 0; j < kDegreesOfFreedom; ++j) {
+          r.restoring[i * kDegreesOfFreedom + j] = m.restoring(i, j);
+          r.mass_matrix[i * kDegreesOfFreedom + j] = m.mass_matrix(i, j);
+        }
+      }
+    }
     for (std::size_t w = 0; w < nw; ++w) {
       const WavelengthState& s = states[w];
       r.wave_frequency[w] = s.wave.wave_frequency;
@@ -97,6 +112,19 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
       if (!s.computed) continue;
       // Translations per wave amplitude, rotations per wave slope k zeta_a (zeta_a = 1 here).
       for (int j = 0; j < kDegreesOfFreedom; ++j) r.motion[w * kDegreesOfFreedom + j] = j < 3 ? s.eta(j) : s.eta(j) / s.wave.wavenumber;
+      if (options.coefficients) {
+        // T = omega_e^2 A - i omega_e B (wavelength_state.hpp), omega_e with its sign.
+        const double we = s.wave.encounter_frequency;
+        r.viscous_roll_damping[w] = s.viscous_roll_damping;
+        for (int i = 0; i < kDegreesOfFreedom; ++i) {
+          r.excitation[w * kDegreesOfFreedom + i] = s.excitation.total()(i);
+          for (int j = 0; j < kDegreesOfFreedom; ++j) {
+            const std::size_t k = (w * kDegreesOfFreedom + i) * kDegreesOfFreedom + j;
+            r.added_mass[k] = s.radiation(i, j).real() / (we * we);
+            r.damping[k] = -s.radiation(i, j).imag() / we;
+          }
+        }
+      }
       if (options.loads) {
         const SectionalLoads l = sectional_loads(m, hull.hull, hull.table, hull.section_masses, s, options.load_options);
         for (std::size_t c = 0; c < r.n_cuts; ++c) {
@@ -128,7 +156,8 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
     r.message = e.what();
   }
   if (static_cast<int>(r.status) < 0) {
-    for (auto* v : {&r.motion, &r.load, &r.pressure}) std::fill(v->begin(), v->end(), cd(std::nan(""), std::nan("")));
+    for (auto* v : {&r.motion, &r.load, &r.pressure, &r.excitation}) std::fill(v->begin(), v->end(), cd(std::nan(""), std::nan("")));
+    for (auto* v : {&r.added_mass, &r.damping, &r.viscous_roll_damping}) std::fill(v->begin(), v->end(), std::nan(""));
   }
   return r;
 }

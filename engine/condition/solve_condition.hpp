@@ -21,6 +21,7 @@ struct SolveOptions {
   bool loads = false;      // V2-V6 at every cut (needs sectional mass data, Sets 10-14)
   bool pressures = false;  // at the offset points of the hull's Set 29 sections
   DiffractionPressure diffraction_pressure = DiffractionPressure::uniform;
+  bool coefficients = false;  // A, B, F per wavelength, C and M (ConditionResult)
   LoadOptions load_options;
 };
 

@@ -131,10 +131,6 @@ SweepConfig read_sweep_config(const std::string& path) {
     c.outputs.pressures = o->boolean("pressures", false).value_or(false);
     c.outputs.coefficients = o->boolean("coefficients", false).value_or(false);
     if (!c.outputs.motions) o->problem("motions", "motions are always computed and stored; remove the key or set it to true");
-    if (c.outputs.coefficients) {
-      o->problem("coefficients", "the per-condition coefficient output (6x6 A, B, C, M and F) is not available in this version; "
-                                 "remove the key or set it to false");
-    }
     o->reject_unknown_keys();
   }
   if (auto n = root.table("numerics", false)) {

@@ -139,6 +139,10 @@ class Creator {
     root_scales_.scales["wavelength_ratio"] = numeric_scale(
         root, "/", "wavelength_ratio", spec_.wavelength_ratios, "1", "wavelength ratio lambda / Lpp");
     root_scales_.scales["dof"] = string_scale(root, "/", "dof", kDofNames, "degree of freedom (mode 1-6)");
+    if (spec_.coefficients) {
+      root_scales_.scales["dof_j"] =
+          string_scale(root, "/", "dof_j", kDofNames, "degree of freedom of the motion (column j of a 6 x 6 matrix)");
+    }
     root_scales_.scales["complex"] =
         string_scale(root, "/", "complex", kComplexNames, "real and imaginary part of a complex amplitude");
 
@@ -612,7 +616,7 @@ StoreSpec read_spec(hid_t file, const std::string& path) {
   h5::Group hulls = h5::open_group(file, names::kHullsGroup, w);
   static const std::set<std::string> kTextAttributes = {"hull_name", "title", "input_file",
                                                         names::kInputSha256, "attribute_units"};
-  bool loads = false, pressures = false;
+  bool loads = false, pressures = false, coefficients = false;
   for (const std::string& name : hull_names) {
     const std::string gpath = "/" + std::string(names::kHullsGroup) + "/" + group_name(name);
     const h5::Where gw{path, gpath};
@@ -635,6 +639,7 @@ StoreSpec read_spec(hid_t file, const std::string& path) {
     h.station_x = read_doubles(g.get(), "station_x", gw);
     if (h5::link_exists(g.get(), "cut_x")) h.cut_x = read_doubles(g.get(), "cut_x", gw);
     if (h5::link_exists(g.get(), "load")) loads = true;
+    if (h5::link_exists(g.get(), "added_mass")) coefficients = true;
     if (h5::link_exists(g.get(), "pressure")) {
       pressures = true;
       h.pressure_point_x = read_doubles(g.get(), "pressure_point_x", gw);
@@ -653,6 +658,7 @@ StoreSpec read_spec(hid_t file, const std::string& path) {
   }
   s.loads = loads;
   s.pressures = pressures;
+  s.coefficients = coefficients;
   return s;
 }
 

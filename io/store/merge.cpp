@@ -37,7 +37,8 @@ std::vector<std::string> differences(const StoreSpec& a, const StoreSpec& b) {
   if (a.froude_numbers != b.froude_numbers) d.push_back("froude_number axis");
   if (a.wave_steepness != b.wave_steepness) d.push_back("wave_steepness axis");
   if (a.wavelength_ratios != b.wavelength_ratios) d.push_back("wavelength_ratio axis");
-  if (a.loads != b.loads || a.pressures != b.pressures) d.push_back("stored outputs (load/pressure)");
+  if (a.loads != b.loads || a.pressures != b.pressures || a.coefficients != b.coefficients)
+    d.push_back("stored outputs (load/pressure/coefficients)");
   if (a.hulls.size() != b.hulls.size()) {
     d.push_back("number of hulls");
   } else {

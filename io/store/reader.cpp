@@ -59,6 +59,7 @@ StoreSummary StoreReader::summary() const {
   out.wavelength_ratios = s.wavelength_ratios.size();
   out.loads = s.loads;
   out.pressures = s.pressures;
+  out.coefficients = s.coefficients;
   const std::vector<std::uint8_t> d = done();
   const std::vector<std::int8_t> st = status();
   out.conditions = d.size();
@@ -126,6 +127,14 @@ StoredCondition StoreReader::condition(std::size_t condition_id) const {
   out.motion = to_complex(values("motion", condition_id));
   if (s.loads) out.load = to_complex(values("load", condition_id));
   if (s.pressures) out.pressure = to_complex(values("pressure", condition_id));
+  if (s.coefficients) {
+    out.added_mass = values("added_mass", condition_id);
+    out.damping = values("damping", condition_id);
+    out.viscous_roll_damping = values("viscous_roll_damping", condition_id);
+    out.excitation = to_complex(values("excitation", condition_id));
+    out.restoring = values("restoring", condition_id);
+    out.mass_matrix = values("mass_matrix", condition_id);
+  }
   out.roll_amplitude = values("roll_amplitude", condition_id).at(0);
   out.roll_damping_equivalent = values("roll_damping_equivalent", condition_id).at(0);
   out.roll_iterations = static_cast<int>(values("roll_iterations", condition_id).at(0));

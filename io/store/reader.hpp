@@ -27,6 +27,9 @@ struct StoredCondition {
   std::vector<std::complex<double>> motion;    // [w * 6 + j], as engine::ConditionResult
   std::vector<std::complex<double>> load;      // [(w * n_cuts + c) * 5 + v]; empty without loads
   std::vector<std::complex<double>> pressure;  // [w * n_points + p]; empty without pressures
+  // As engine::ConditionResult; empty unless the store has coefficients.
+  std::vector<double> added_mass, damping, viscous_roll_damping, restoring, mass_matrix;
+  std::vector<std::complex<double>> excitation;
   double roll_amplitude = 0.0;
   double roll_damping_equivalent = 0.0;
   int roll_iterations = 0;
@@ -40,7 +43,7 @@ struct StoreSummary {
   std::int64_t schema_version = 0;
   std::vector<std::string> hulls;
   std::size_t headings = 0, froude_numbers = 0, steepnesses = 0, wavelength_ratios = 0;
-  bool loads = false, pressures = false;
+  bool loads = false, pressures = false, coefficients = false;
   std::size_t conditions = 0;
   std::size_t done = 0;      // committed
   std::size_t ok = 0;        // committed with status 1

@@ -203,6 +203,90 @@ std::vector<VariableDescriptor> make_condition_variables() {
                [](const StoreSpec& s) { return s.pressures; },
                [](const ConditionResult& r) { return complex_values(r.pressure); },
                nullptr});
+  // The equations of motion (ConditionResult): [-omega_e^2 (M + A) + i omega_e B + C] eta = F.
+  auto coefficients = [](const StoreSpec& s) { return s.coefficients; };
+  const std::vector<std::string> matrix_dims = {"wavelength_ratio", "dof", "dof_j"};
+  t.push_back({"added_mass",
+               Placement::hull_group,
+               Scope::condition,
+               matrix_dims,
+               ElementType::f64,
+               kNaN,
+               "kg, kg m, kg m2 by mode pair",
+               "added mass A_ij at the encounter frequency (force of mode dof per acceleration of mode dof_j), "
+               "with the speed terms, program frame, about the origin",
+               {},
+               {},
+               coefficients,
+               [](const ConditionResult& r) { return r.added_mass; },
+               nullptr});
+  t.push_back({"damping",
+               Placement::hull_group,
+               Scope::condition,
+               matrix_dims,
+               ElementType::f64,
+               kNaN,
+               "kg s-1, kg m s-1, kg m2 s-1 by mode pair",
+               "potential damping B_ij at the encounter frequency, with the speed terms, without the viscous "
+               "roll damping (roll_damping_equivalent), program frame, about the origin",
+               {},
+               {},
+               coefficients,
+               [](const ConditionResult& r) { return r.damping; },
+               nullptr});
+  t.push_back({"excitation",
+               Placement::hull_group,
+               Scope::condition,
+               {"wavelength_ratio", "dof", "complex"},
+               ElementType::f64,
+               kNaN,
+               "N m-1, N m m-1 by mode",
+               "wave exciting force and moment per unit wave amplitude (Froude-Krylov + diffraction), "
+               "program frame, about the origin",
+               {},
+               {},
+               coefficients,
+               [](const ConditionResult& r) { return complex_values(r.excitation); },
+               nullptr});
+  t.push_back({"viscous_roll_damping",
+               Placement::hull_group,
+               Scope::condition,
+               {"wavelength_ratio"},
+               ElementType::f64,
+               kNaN,
+               "N m s",
+               "linearised viscous roll damping added to B44 at this wavelength in the final solve",
+               {},
+               {},
+               coefficients,
+               [](const ConditionResult& r) { return r.viscous_roll_damping; },
+               nullptr});
+  t.push_back({"restoring",
+               Placement::hull_group,
+               Scope::hull,
+               {"dof", "dof_j"},
+               ElementType::f64,
+               kNaN,
+               "N m-1, N, N m by mode pair",
+               "hydrostatic restoring matrix C_ij about the origin",
+               {},
+               {},
+               coefficients,
+               [](const ConditionResult& r) { return r.restoring; },
+               nullptr});
+  t.push_back({"mass_matrix",
+               Placement::hull_group,
+               Scope::hull,
+               {"dof", "dof_j"},
+               ElementType::f64,
+               kNaN,
+               "kg, kg m, kg m2 by mode pair",
+               "rigid-body mass matrix M_ij about the origin",
+               {},
+               {},
+               coefficients,
+               [](const ConditionResult& r) { return r.mass_matrix; },
+               nullptr});
   return t;
 }
 
@@ -322,7 +406,7 @@ std::size_t dimension_length(const StoreSpec& spec, const std::string& dim, std:
   if (dim == "froude_number") return spec.froude_numbers.size();
   if (dim == "wave_steepness") return spec.wave_steepness.size();
   if (dim == "wavelength_ratio") return spec.wavelength_ratios.size();
-  if (dim == "dof") return engine::kDegreesOfFreedom;
+  if (dim == "dof" || dim == "dof_j") return engine::kDegreesOfFreedom;
   if (dim == "complex") return 2;
   if (dim == "load_component") return engine::kLoadComponents;
   const HullInfo& h = spec.hulls.at(hull_index);

@@ -101,6 +101,7 @@ struct StoreSpec {
   std::vector<HullInfo> hulls;
   bool loads = false;
   bool pressures = false;
+  bool coefficients = false;  // added_mass, damping, excitation, restoring, mass_matrix per hull
 
   engine::ConditionGrid grid() const {
     return {hulls.size(), headings_deg.size(), froude_numbers.size(), wave_steepness.size()};

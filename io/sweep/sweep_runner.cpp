@@ -73,6 +73,7 @@ StoreSpec store_spec(const SweepConfig& config, const std::vector<engine::ShipMo
   spec.wavelength_ratios = config.matrix.wavelength_ratios;
   spec.loads = config.outputs.loads;
   spec.pressures = config.outputs.pressures;
+  spec.coefficients = config.outputs.coefficients;
   for (std::size_t i = 0; i < ships.size(); ++i) {
     const engine::ShipModel& m = ships[i];
     const engine::Hydrostatics hs = engine::compute_hydrostatics(m.hull, m.mass);
@@ -128,6 +129,7 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
   plan.solve_options = config.solve_options;
   plan.solve_options.loads = config.outputs.loads;
   plan.solve_options.pressures = config.outputs.pressures;
+  plan.solve_options.coefficients = config.outputs.coefficients;
   const engine::ConditionGrid grid = plan.grid();
   outcome.total_conditions = grid.size();
   const std::vector<std::uint8_t> done = writer ? writer->done() : std::vector<std::uint8_t>(grid.size(), 0);

@@ -67,6 +67,51 @@ TEST(StoreWriter, WritesEveryConditionAndTheReaderReadsItBackExactly) {
   EXPECT_EQ(s.hulls, (std::vector<std::string>{"wigley_I", "box barge"}));
 }
 
+TEST(StoreWriter, StoresTheCoefficientsOutputAndReadsItBackExactly) {
+  testing::TempDir dir;
+  StoreSpec spec = synthetic_spec();
+  spec.coefficients = true;
+  const std::size_t nw = spec.wavelength_ratios.size(), n = engine::kDegreesOfFreedom;
+  auto with_coefficients = [&](std::size_t id) {
+    engine::ConditionResult r = synthetic_result(spec, id);
+    const std::size_t hull = spec.grid().index(id).hull;
+    for (std::size_t e = 0; e < nw * n * n; ++e) {
+      r.added_mass.push_back(testing::synthetic_value(7, id, e));
+      r.damping.push_back(testing::synthetic_value(8, id, e));
+    }
+    for (std::size_t e = 0; e < nw * n; ++e)
+      r.excitation.push_back({testing::synthetic_value(9, id, 2 * e), testing::synthetic_value(9, id, 2 * e + 1)});
+    for (std::size_t w = 0; w < nw; ++w) r.viscous_roll_damping.push_back(testing::synthetic_value(10, id, w));
+    // Hull constants: the same for every condition of the hull.
+    for (std::size_t e = 0; e < n * n; ++e) {
+      r.restoring.push_back(testing::synthetic_value(11, hull, e));
+      r.mass_matrix.push_back(testing::synthetic_value(12, hull, e));
+    }
+    return r;
+  };
+  const std::string path = dir.file("coefficients.h5");
+  {
+    StoreWriter w = StoreWriter::create(path, spec, false, every_condition_fsync());
+    for (std::size_t id = 0; id < spec.grid().size(); ++id) w.write(spec.grid().index(id).hull, with_coefficients(id));
+    w.close();
+  }
+  StoreReader r(path);
+  EXPECT_TRUE(r.spec().coefficients);
+  EXPECT_TRUE(r.summary().coefficients);
+  for (std::size_t id = 0; id < spec.grid().size(); ++id) {
+    SCOPED_TRACE("condition " + std::to_string(id));
+    const StoredCondition s = r.condition(id);
+    const engine::ConditionResult expected = with_coefficients(id);
+    expect_same(s, expected);
+    EXPECT_EQ(s.added_mass, expected.added_mass);
+    EXPECT_EQ(s.damping, expected.damping);
+    EXPECT_EQ(s.excitation, expected.excitation);
+    EXPECT_EQ(s.viscous_roll_damping, expected.viscous_roll_damping);
+    EXPECT_EQ(s.restoring, expected.restoring);
+    EXPECT_EQ(s.mass_matrix, expected.mass_matrix);
+  }
+}
+
 TEST(StoreWriter, LeavesUncommittedConditionsAsFillWithDoneZero) {
   testing::TempDir dir;
   const StoreSpec spec = synthetic_spec();
