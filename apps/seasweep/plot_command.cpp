@@ -1,0 +1,82 @@
+// seasweep plot body-plan HULL --out FILE.svg [--ship N]
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <system_error>
+
+#include "apps/seasweep/commands.hpp"
+#include "io/errors.hpp"
+#include "io/hull_file.hpp"
+#include "io/report/body_plan_svg.hpp"
+
+namespace seasweep::apps {
+namespace {
+
+struct BodyPlanCliOptions {
+  std::string file;
+  std::string out;
+  std::size_t ship = 1;
+};
+
+// Writes beside the target and renames, so that a failure never leaves half a drawing.
+void write_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  const std::string advice =
+      ": cannot write the file (does the directory exist, is it writable, and is there space?)";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    f.flush();
+    if (!f) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw io::ConfigError(path + advice);
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw io::ConfigError(path + ": cannot replace the file: " + ec.message());
+  }
+}
+
+void run_body_plan(const BodyPlanCliOptions& o) {
+  const auto ships = io::load_hull_file(o.file);
+  if (o.ship < 1 || o.ship > ships.size()) {
+    throw io::ConfigError(o.file + ": --ship " + std::to_string(o.ship) +
+                          " is out of range: the file holds " + std::to_string(ships.size()) +
+                          (ships.size() == 1 ? " ship" : " ships"));
+  }
+  const engine::ShipModel& m = ships[o.ship - 1].model;
+  write_atomically(o.out, io::body_plan_svg(m.hull, {.title = m.title}));
+  std::cerr << "wrote " << o.out << "\n";
+}
+
+}  // namespace
+
+void add_plot_command(CLI::App& app) {
+  CLI::App* plot = app.add_subcommand("plot", "Draw a hull as an SVG figure");
+  plot->require_subcommand(1);
+  plot->footer("Example:\n  seasweep plot body-plan configs/hulls/wigley-1.toml --out wigley-1.svg");
+
+  auto opts = std::make_shared<BodyPlanCliOptions>();
+  CLI::App* cmd = plot->add_subcommand(
+      "body-plan",
+      "Draw the body plan: fore stations right, aft stations left, offset points marked (SMP Figs. 9-11)");
+  cmd->add_option("hull", opts->file, "SMP card deck or TOML hull file")->required();
+  cmd->add_option("-o,--out", opts->out, "Output SVG file (written whole or not at all)")->required();
+  cmd->add_option("--ship", opts->ship, "Ship of a deck holding several (1-based)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->footer(
+      "Example:\n  seasweep plot body-plan configs/hulls/wigley-1.toml --out wigley-1.svg\n"
+      "  seasweep plot body-plan configs/decks/series60-cb070.dck --ship 1 --out series60.svg\n"
+      "Stations forward of midship (x < Lpp/2) are drawn at +y, the others mirrored to -y; "
+      "the drawing is true scale, in metres.");
+  cmd->callback([opts] { run_body_plan(*opts); });
+}
+
+}  // namespace seasweep::apps
