@@ -40,6 +40,8 @@ struct ResultWork {
   std::size_t hull = 0;
   bool skipped = false;  // stopped before it started: nothing to write
   ConditionResult result;
+  // Set instead of a result: the hull's freshly built tables, for ResultSink::hull_prepared.
+  std::shared_ptr<const PreparedHull> prepared_hull;
 };
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -133,9 +135,11 @@ SweepSummary run_sweep(const SweepPlan& plan, ResultSink& sink, const SweepContr
     });
 
     // condition_fanout (serial): one message per scheduled condition of the hull.
-    using Fanout = flow::multifunction_node<PreparedWork, std::tuple<ConditionWork>>;
+    // Its second port hands the prepared hull to the writer, outside the result limiter.
+    using Fanout = flow::multifunction_node<PreparedWork, std::tuple<ConditionWork, ResultWork>>;
     Fanout condition_fanout(g, flow::serial, [](const PreparedWork& p, Fanout::output_ports_type& ports) {
       auto shared = std::make_shared<const PreparedWork>(p);
+      if (p.prepared) std::get<1>(ports).try_put({p.hull, false, {}, p.prepared});
       for (std::size_t id : p.ids) std::get<0>(ports).try_put({p.hull, id, shared});
     });
 
@@ -145,7 +149,7 @@ SweepSummary run_sweep(const SweepPlan& plan, ResultSink& sink, const SweepContr
 
     // solve_condition workers (unlimited).
     flow::function_node<ConditionWork, ResultWork> solve(g, flow::unlimited, [&](const ConditionWork& c) {
-      ResultWork out{c.hull, false, {}};
+      ResultWork out{c.hull, false, {}, nullptr};
       const PreparedWork& p = *c.hull_work;
       if (stopping() || (!p.prepared && p.error.empty())) {
         out.skipped = true;
@@ -166,6 +170,18 @@ SweepSummary run_sweep(const SweepPlan& plan, ResultSink& sink, const SweepContr
     // result_sink (serial): the one writer; releases the limiters as results are committed.
     using Writer = flow::multifunction_node<ResultWork, std::tuple<flow::continue_msg, flow::continue_msg>>;
     Writer result_sink(g, flow::serial, [&](const ResultWork& r, Writer::output_ports_type& ports) {
+      if (r.prepared_hull) {
+        if (sink_failed.load()) return;
+        const Clock::time_point t0 = Clock::now();
+        try {
+          sink.hull_prepared(r.hull, *r.prepared_hull);
+        } catch (...) {
+          sink_error = std::current_exception();
+          sink_failed = true;
+        }
+        summary.write_seconds += seconds_since(t0);
+        return;
+      }
       if (!r.skipped && !sink_failed.load()) {
         const Clock::time_point t0 = Clock::now();
         try {
@@ -193,6 +209,7 @@ SweepSummary run_sweep(const SweepPlan& plan, ResultSink& sink, const SweepContr
     flow::make_edge(hull_limiter, section_tasks);
     flow::make_edge(section_tasks, condition_fanout);
     flow::make_edge(std::get<0>(condition_fanout.output_ports()), condition_queue);
+    flow::make_edge(std::get<1>(condition_fanout.output_ports()), result_sink);
     flow::make_edge(condition_queue, result_limiter);
     flow::make_edge(result_limiter, solve);
     flow::make_edge(solve, result_sink);

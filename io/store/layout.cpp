@@ -581,6 +581,9 @@ void create_hull_table(const OpenStore& store, std::size_t hull_index, const Hul
   if (h5::link_exists(store.file(), gpath + "/" + table.group)) {
     throw StoreError(store.path(), gpath + "/" + table.group, "the table already exists");
   }
+  // Written under a temporary name and renamed once complete, so that a kill mid-way leaves a
+  // group that readers ignore and the next writer removes, never a half table under the real name.
+  const std::string partial = table.group + kPartialTableSuffix;
   std::vector<h5::Dataset> open;
   ScaleScope root_scope, hull_scope;
   hull_scope.parent = &root_scope;
@@ -595,8 +598,14 @@ void create_hull_table(const OpenStore& store, std::size_t hull_index, const Hul
     add(root_scope, "/", n);
   for (const char* n : {"station", "cut", "load_component", "pressure_point"}) add(hull_scope, gpath, n);
   h5::Group g = h5::open_group(store.file(), gpath, {store.path(), gpath});
+  const h5::Where w{store.path(), gpath + "/" + partial};
+  if (h5::link_exists(g.get(), partial)) h5::check(H5Ldelete(g.get(), partial.c_str(), H5P_DEFAULT), w, "H5Ldelete");
+  HullTable staged = table;
+  staged.group = partial;
   Creator creator(store.path(), spec, nullptr);
-  creator.create_table(g.get(), gpath, table, hull_scope, hull_index);
+  creator.create_table(g.get(), gpath, staged, hull_scope, hull_index);
+  h5::check(H5Fflush(store.file(), H5F_SCOPE_GLOBAL), w, "H5Fflush");
+  h5::check(H5Lmove(g.get(), partial.c_str(), g.get(), table.group.c_str(), H5P_DEFAULT, H5P_DEFAULT), w, "H5Lmove");
 }
 
 StoreSpec read_spec(hid_t file, const std::string& path) {
@@ -650,7 +659,7 @@ StoreSpec read_spec(hid_t file, const std::string& path) {
       H5O_info_t info;
       h5::check(H5Oget_info_by_name2(g.get(), item.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT), gw,
                 "H5Oget_info_by_name");
-      if (info.type != H5O_TYPE_GROUP) continue;
+      if (info.type != H5O_TYPE_GROUP || item.ends_with(kPartialTableSuffix)) continue;
       h5::Group t = h5::open_group(g.get(), item, {path, join(gpath, item)});
       h.tables.push_back(read_table(t.get(), item, {path, join(gpath, item)}));
     }

@@ -13,6 +13,9 @@ namespace seasweep::io::detail {
 
 enum class Access { read_only, read_write };
 
+// A hull table is written under its name plus this suffix and renamed when complete (create_hull_table).
+inline constexpr const char* kPartialTableSuffix = ".partial";
+
 // Recovery advice appended to open failures.
 inline constexpr const char* kResumeAdvice =
     "the store cannot be resumed; delete it and rerun the sweep, or rerun without --resume to start a new "

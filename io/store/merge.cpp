@@ -1,5 +1,6 @@
 #include "io/store/merge.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -28,8 +29,38 @@ std::string describe(const StoreSpec& spec, std::size_t id) {
          format_number(spec.wave_steepness[c.steepness]) + ")";
 }
 
+// The spec without its hull tables: a shard that built no section table for a hull (it had none
+// of the hull's conditions, or stopped first) lacks that table but comes from the same sweep.
+StoreSpec without_tables(StoreSpec s) {
+  for (HullInfo& h : s.hulls) h.tables.clear();
+  return s;
+}
+
+// The tables of every hull, each from the first shard that has it; a table that differs between
+// shards is an error.
+void merge_tables(const std::vector<detail::OpenStore>& stores, const std::vector<std::string>& shards,
+                  StoreSpec& merged, std::vector<std::string>& mismatch) {
+  for (std::size_t h = 0; h < merged.hulls.size(); ++h) {
+    std::vector<HullTable>& tables = merged.hulls[h].tables;
+    std::vector<std::size_t> source(tables.size(), 0);
+    for (std::size_t s = 1; s < stores.size(); ++s) {
+      for (const HullTable& t : stores[s].spec().hulls[h].tables) {
+        auto it = std::find_if(tables.begin(), tables.end(), [&](const HullTable& m) { return m.group == t.group; });
+        if (it == tables.end()) {
+          tables.push_back(t);
+          source.push_back(s);
+        } else if (!(*it == t)) {
+          mismatch.push_back(shards[s] + " differs from " + shards[source[it - tables.begin()]] + ": hull '" +
+                             merged.hulls[h].name + "' table '" + t.group + "'");
+        }
+      }
+    }
+  }
+}
+
 // What differs between two shard specs, or empty.
-std::vector<std::string> differences(const StoreSpec& a, const StoreSpec& b) {
+std::vector<std::string> differences(const StoreSpec& a_in, const StoreSpec& b_in) {
+  const StoreSpec a = without_tables(a_in), b = without_tables(b_in);
   std::vector<std::string> d;
   if (a.config_sha256 != b.config_sha256)
     d.push_back("config_sha256 " + a.config_sha256 + " vs " + b.config_sha256);
@@ -148,13 +179,14 @@ MergeResult merge_stores(const std::vector<std::string>& shards, const std::stri
     }
     stores.push_back(detail::OpenStore::open(s, detail::Access::read_only, kShardAdvice));
   }
-  const StoreSpec& spec = stores[0].spec();
+  StoreSpec spec = stores[0].spec();
   std::vector<std::string> mismatch;
   for (std::size_t i = 1; i < stores.size(); ++i) {
     for (const std::string& d : differences(spec, stores[i].spec())) {
       mismatch.push_back(shards[i] + " differs from " + shards[0] + ": " + d);
     }
   }
+  if (mismatch.empty()) merge_tables(stores, shards, spec, mismatch);
   if (!mismatch.empty()) {
     throw StoreError(out, "", "the shards do not come from one sweep config:" + list(mismatch));
   }

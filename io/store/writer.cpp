@@ -3,7 +3,9 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/condition/prepared_hull.hpp"
 #include "io/store/layout.hpp"
+#include "io/store/sections_table.hpp"
 
 namespace seasweep::io {
 namespace {
@@ -243,6 +245,13 @@ void StoreWriter::add_hull_table(std::size_t hull_index, const HullTable& table)
   detail::create_hull_table(m.store, hull_index, table);
   m.store.flush();
   m.store.mutable_spec().hulls[hull_index].tables.push_back(table);
+}
+
+void StoreWriter::hull_prepared(std::size_t hull_index, const engine::PreparedHull& hull) {
+  for (const HullTable& t : spec().hulls.at(hull_index).tables) {
+    if (t.group == kSectionsTable) return;
+  }
+  add_hull_table(hull_index, sections_table(hull));
 }
 
 const StoreSpec& StoreWriter::spec() const { return impl_->store.spec(); }

@@ -48,6 +48,9 @@ class StoreWriter final : public engine::ResultSink {
 
   // Adds a per-hull table (e.g. `sections`) to /hulls/<name>/<table.group>/, then flushes.
   void add_hull_table(std::size_t hull_index, const HullTable& table);
+  // engine::ResultSink: stores the hull's 2-D section table as the `sections` table, unless the
+  // store has it already (a resumed sweep).
+  void hull_prepared(std::size_t hull_index, const engine::PreparedHull& hull) override;
 
   const StoreSpec& spec() const;
   engine::ConditionGrid grid() const;

@@ -20,6 +20,10 @@ class TeeSink : public engine::ResultSink {
     if (first_) first_->write(hull, r);
     if (second_) second_->write(hull, r);
   }
+  void hull_prepared(std::size_t hull, const engine::PreparedHull& p) override {
+    if (first_) first_->hull_prepared(hull, p);
+    if (second_) second_->hull_prepared(hull, p);
+  }
 
  private:
   engine::ResultSink* first_;

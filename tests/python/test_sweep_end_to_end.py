@@ -65,6 +65,38 @@ class SweepEndToEnd(unittest.TestCase):
                 expected = complex(float(r["real"]), float(r["imag"]))
                 self.assertLess(abs(stored - expected), 0.01 * max(abs(expected), 1e-3), (ratio, r["dof"]))
 
+    def test_the_sections_table_equals_a_separate_2d_solve_of_the_same_station(self):
+        import tomllib
+        with open(os.path.join(self.dir, "wigley-1.toml"), "rb") as f:
+            stations = tomllib.load(f)["stations"]
+        with xr.open_dataset(self.one, engine="h5netcdf", group="hulls/wigley-1/sections") as t:
+            self.assertEqual(t.a33.dims, ("section", "section_frequency"))
+            self.assertTrue(bool((np.diff(t.section_frequency.values) > 0).all()))
+            self.assertTrue(bool((t.a33 > 0).all()) and bool((t.b33 >= 0).all()))
+        # Without a lid (whose size the sweep sets from its whole grid), the table's cell is the
+        # section command's solve at the same frequency, to the printed digits.
+        config = st.write_config(self.dir, ["wigley-1.toml"], headings=(180.0,), froude=(0.0,), steepness=(50.0,),
+                                 name="no-lid.toml", store="no-lid.h5")
+        with open(config, "a") as f:
+            f.write('irregular_frequencies = "none"\n')
+        store = os.path.join(self.dir, "no-lid.h5")
+        st.run(["sweep", config, "--out", store, "-q"])
+        with xr.open_dataset(store, engine="h5netcdf", group="hulls/wigley-1/sections") as t:
+            section, freq = 4, 7
+            station = int(t.section_station.values[section])
+            omega = float(t.section_frequency.values[freq])
+            stored = {k: float(t[k].values[section, freq]) for k in ("a22", "b22", "a33", "b33", "a44", "b44")}
+        offsets = os.path.join(self.dir, "station.txt")
+        with open(offsets, "w") as f:
+            for y, z in zip(stations[station]["y_m"], stations[station]["z_m"]):
+                f.write(f"{y!r} {z!r}\n")
+        out = st.run(["section", "--offsets", offsets, "--omega", repr(omega), "--density", "999.1",
+                      "--irregular", "none"]).stdout
+        rows = list(csv.DictReader(out.splitlines()))
+        self.assertEqual(len(rows), 1)
+        for k, v in stored.items():
+            self.assertAlmostEqual(float(rows[0][k]), v, delta=1e-6 * max(abs(v), 1e-9) + 1e-12, msg=k)
+
     def test_one_and_two_threads_give_byte_identical_data(self):
         st.assert_same_data(self.one, self.two)
 

@@ -76,6 +76,47 @@ std::string merge_error(const std::vector<std::string>& shards, const std::strin
   return "";
 }
 
+HullTable small_table(double scale) {
+  HullTable t;
+  t.group = "sections";
+  t.dims = {{"section", 2, {}, "", ""}};
+  t.arrays = {{"a33", {"section"}, "kg m-1", "heave added mass", {scale, 2 * scale}}};
+  return t;
+}
+
+TEST(Merge, TakesEachHullTableFromTheShardThatWroteIt) {
+  // A shard with none of a hull's conditions builds no section table for it.
+  testing::TempDir dir;
+  const StoreSpec spec = synthetic_spec();
+  const std::string a = shard(dir, spec, 0, 2), b = shard(dir, spec, 1, 2);
+  {
+    StoreWriter w = StoreWriter::resume(b, {spec.config_sha256, {}, true});
+    w.add_hull_table(1, small_table(1.0));
+  }
+  const std::string out = dir.file("merged.h5");
+  merge_stores({a, b}, out, MergeMode::materialised);
+  StoreReader r(out);
+  ASSERT_EQ(r.spec().hulls[1].tables.size(), 1u);
+  EXPECT_EQ(r.spec().hulls[1].tables[0], small_table(1.0));
+  EXPECT_TRUE(r.spec().hulls[0].tables.empty());
+}
+
+TEST(MergeErrors, RefuseShardsWhoseTablesDiffer) {
+  testing::TempDir dir;
+  const StoreSpec spec = synthetic_spec();
+  const std::string a = shard(dir, spec, 0, 2), b = shard(dir, spec, 1, 2);
+  for (const auto& [path, scale] : {std::pair{a, 1.0}, std::pair{b, 2.0}}) {
+    StoreWriter w = StoreWriter::resume(path, {spec.config_sha256, {}, true});
+    w.add_hull_table(0, small_table(scale));
+  }
+  try {
+    merge_stores({a, b}, dir.file("merged.h5"), MergeMode::materialised);
+    FAIL() << "expected a StoreError";
+  } catch (const StoreError& e) {
+    EXPECT_NE(std::string(e.what()).find("table 'sections'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MergeErrors, ListAMissingCondition) {
   testing::TempDir dir;
   const StoreSpec spec = synthetic_spec();

@@ -212,6 +212,35 @@ TEST(StoreWriter, AddsAPerHullTableOfNamedArrays) {
   EXPECT_TRUE(r.spec().hulls[0].tables.empty());
 }
 
+TEST(StoreWriter, IgnoresAndReplacesATableLeftHalfWrittenByAKill) {
+  testing::TempDir dir;
+  const StoreSpec spec = synthetic_spec();
+  const std::string path = dir.file("partial.h5");
+  StoreWriter::create(path, spec).close();
+  {
+    // What a kill during add_hull_table leaves: the table under its temporary name.
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const std::string g = "/hulls/" + group_name(spec.hulls[0].name) + "/sections.partial";
+    const hid_t partial = H5Gcreate2(f, g.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    ASSERT_GE(partial, 0);
+    H5Gclose(partial);
+    H5Fclose(f);
+  }
+  EXPECT_TRUE(StoreReader(path).spec().hulls[0].tables.empty());
+  HullTable t;
+  t.group = "sections";
+  t.dims = {{"section", 2, {}, "", ""}};
+  t.arrays = {{"a33", {"section"}, "kg m-1", "heave added mass", {1.0, 2.0}}};
+  {
+    StoreWriter w = StoreWriter::resume(path, {spec.config_sha256, {}, true});
+    w.add_hull_table(0, t);
+  }
+  StoreReader r(path);
+  ASSERT_EQ(r.spec().hulls[0].tables.size(), 1u);
+  EXPECT_EQ(r.spec().hulls[0].tables[0], t);
+}
+
 TEST(StoreWriter, StoresAHullModelsAttributesAndPositions) {
   testing::TempDir dir;
   const std::string file = SEASWEEP_SOURCE_DIR "/configs/hulls/box-barge.toml";
