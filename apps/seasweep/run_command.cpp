@@ -1,4 +1,7 @@
 // seasweep run FILE: the file's own conditions (Data Card Sets 16-20), on the sweep engine.
+#include <unistd.h>
+
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -8,6 +11,7 @@
 #include "apps/seasweep/sweep_execution.hpp"
 #include "io/errors.hpp"
 #include "io/report/motion_table.hpp"
+#include "io/report/smp_report.hpp"
 
 namespace seasweep::apps {
 namespace {
@@ -15,6 +19,7 @@ namespace {
 struct RunOptions {
   std::string file;
   std::string csv;
+  std::string report;  // "-": standard output
   bool quiet_tables = false;
   std::optional<double> water_density;
   SweepCliOptions sweep;
@@ -23,12 +28,51 @@ struct RunOptions {
 // Keeps every result so that the tables come out in condition order, whatever the thread count.
 class Collector : public engine::ResultSink {
  public:
-  void write(std::size_t hull, const engine::ConditionResult& r) override { results[r.condition_id] = {hull, r}; }
-  std::map<std::size_t, std::pair<std::size_t, engine::ConditionResult>> results;
+  void write(std::size_t hull, const engine::ConditionResult& r) override {
+    results[r.condition_id] = r;
+    hulls[r.condition_id] = hull;
+  }
+  std::map<std::size_t, engine::ConditionResult> results;
+  std::map<std::size_t, std::size_t> hulls;
 };
+
+// Writes `text` to `path` through a temporary file in the same folder and a rename, so that the
+// report appears whole or not at all.
+void write_atomically(const std::string& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path temp =
+      target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
+  {
+    std::ofstream f(temp, std::ios::binary | std::ios::trunc);
+    if (!f) throw io::ConfigError(path + ": cannot write the report (temporary file " + temp.string() + ")");
+    f << text;
+    f.flush();
+    if (!f) {
+      f.close();
+      std::error_code ignored;
+      fs::remove(temp, ignored);
+      throw io::ConfigError(path + ": write error");
+    }
+  }
+  std::error_code e;
+  fs::rename(temp, target, e);
+  if (e) {
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+    throw io::ConfigError(path + ": cannot write the report: " + e.message());
+  }
+}
 
 int run(RunOptions& o) {
   const io::SweepConfig config = io::single_file_config(o.file, o.water_density);
+  const bool report_to_stdout = o.report == "-";
+  if (!o.report.empty() && !report_to_stdout) {
+    const std::filesystem::path folder = std::filesystem::path(o.report).parent_path();
+    if (!folder.empty() && !std::filesystem::is_directory(folder)) {
+      throw io::ConfigError(o.report + ": cannot write the report: no folder " + folder.string());
+    }
+  }
   std::ofstream csv;
   if (!o.csv.empty()) {
     csv.open(o.csv);
@@ -38,15 +82,26 @@ int run(RunOptions& o) {
   Collector collected;
   const int code = execute_sweep(config, o.sweep, !o.sweep.out.empty(), &collected);
   bool header = true;
-  for (const auto& [id, entry] : collected.results) {
-    const std::string& hull = config.hulls[entry.first].name;
-    if (!o.quiet_tables) io::print_motion_table(std::cout, hull, entry.second, config.matrix.wavelength_ratios);
-    if (csv.is_open()) io::write_motion_csv(csv, hull, entry.second, config.matrix.wavelength_ratios, header);
+  for (const auto& [id, result] : collected.results) {
+    const std::string& hull = config.hulls[collected.hulls[id]].name;
+    if (!o.quiet_tables && !report_to_stdout)
+      io::print_motion_table(std::cout, hull, result, config.matrix.wavelength_ratios);
+    if (csv.is_open()) io::write_motion_csv(csv, hull, result, config.matrix.wavelength_ratios, header);
     header = false;
   }
   if (csv.is_open()) {
     csv.flush();
     if (!csv) throw io::ConfigError(o.csv + ": write error");
+  }
+  if (!o.report.empty()) {
+    // Only a finished run gets a report: after an interrupt the conditions in it would be a partial set.
+    if (code == kExitInterrupted) {
+      std::cerr << "the report was not written: the run was interrupted\n";
+    } else if (report_to_stdout) {
+      std::cout << io::smp_report(config, collected.results) << std::flush;
+    } else {
+      write_atomically(o.report, io::smp_report(config, collected.results));
+    }
   }
   return code;
 }
@@ -58,6 +113,10 @@ void add_run_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("run", "Solve the conditions a deck or TOML hull file asks for (Data Card Sets 16-20)");
   cmd->add_option("file", opts->file, "SMP card deck or TOML hull file")->required();
   cmd->add_option("--csv", opts->csv, "Also write the motions as tidy CSV (one row per value)");
+  cmd->add_option(
+      "--report", opts->report,
+      "Also write the classic SMP report (input echo, hydrostatics, motions, loads, pressures; in the deck's "
+      "units) to this file once every condition is done; '-' prints it instead of the motion tables");
   cmd->add_option("-o,--out", opts->sweep.out, "Also write the results into this store (HDF5)");
   cmd->add_flag("--no-tables", opts->quiet_tables, "Do not print the motion tables");
   cmd->add_option("--water-density", opts->water_density, "Water density in kg/m^3 (default: the file's, or 1025)");
@@ -65,7 +124,9 @@ void add_run_command(CLI::App& app) {
   cmd->footer(
       "Examples:\n"
       "  seasweep run configs/hulls/wigley-1.toml --csv wigley-1.csv\n"
-      "  seasweep run configs/decks/wigley-1.dat --out wigley-1.h5 --threads 2");
+      "  seasweep run configs/decks/wigley-1.dck --out wigley-1.h5 --threads 2\n"
+      "  seasweep run configs/decks/box-barge.dck --report box-barge.txt\n"
+      "  seasweep run configs/decks/box-barge.dck --report - | less");
   cmd->callback([opts] {
     const int code = run(*opts);
     if (code != kExitOk) throw CLI::RuntimeError(code);
