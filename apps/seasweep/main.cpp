@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   apps::add_inspect_command(app);
   apps::add_merge_command(app);
   apps::add_bench_command(app);
+  apps::add_export_command(app);
+  apps::add_plot_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

@@ -8,7 +8,7 @@ import unittest
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import seasweep_testing as st  # noqa: E402
 
-SUBCOMMANDS = ["run", "sweep", "inspect", "section", "hydrostatics", "convert", "merge", "bench"]
+SUBCOMMANDS = ["run", "sweep", "inspect", "section", "hydrostatics", "convert", "merge", "bench", "export", "plot", "plot body-plan"]
 HYDROSTATICS_KEYS = {"volume", "displacement_mass", "lcb", "kb", "waterplane_area", "lcf", "bm_t", "bm_l", "gm_t", "gm_l",
                      "c33", "c35", "c55", "c44", "mass", "lcg", "zg", "origin_from_fp"}
 
@@ -16,7 +16,7 @@ HYDROSTATICS_KEYS = {"volume", "displacement_mass", "lcb", "kb", "waterplane_are
 class CommandLine(unittest.TestCase):
     def test_every_subcommand_has_help_with_an_example(self):
         for sub in SUBCOMMANDS:
-            p = st.run([sub, "--help"])
+            p = st.run(sub.split() + ["--help"])
             self.assertIn("Example", p.stdout, sub)
 
     def test_hydrostatics_json_has_the_documented_keys_in_si(self):

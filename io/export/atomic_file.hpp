@@ -1,0 +1,35 @@
+#pragma once
+// An export's output file, written beside its target and renamed into place on commit(), so that
+// a failed or interrupted export never leaves half a file (docs/exports.md).
+#include <fstream>
+#include <string>
+
+namespace seasweep::io {
+
+class AtomicFile {
+ public:
+  // Opens "<path>.tmp-<pid>" for writing; throws std::runtime_error naming the path if it cannot.
+  explicit AtomicFile(std::string path);
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  AtomicFile(AtomicFile&&) noexcept = default;
+  AtomicFile& operator=(AtomicFile&&) noexcept = default;
+  ~AtomicFile();  // removes the temporary file unless commit() succeeded
+
+  std::ostream& stream() { return out_; }
+  const std::string& path() const { return path_; }
+  // Flushes and closes the temporary file and renames it onto the target; throws
+  // std::runtime_error naming the path (a full disk, a read-only directory) and removes it.
+  void commit();
+
+ private:
+  std::string path_;
+  std::string temp_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+// Writes `text` to `path` through an AtomicFile.
+void write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace seasweep::io

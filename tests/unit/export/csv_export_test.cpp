@@ -1,0 +1,117 @@
+#include "io/export/csv_export.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <sstream>
+
+#include "io/errors.hpp"
+#include "tests/unit/export/export_test_store.hpp"
+
+namespace seasweep::io {
+namespace {
+
+std::vector<std::string> split(const std::string& line, char sep) {
+  std::vector<std::string> out(1);
+  for (char c : line) {
+    if (c == sep) {
+      out.emplace_back();
+    } else {
+      out.back() += c;
+    }
+  }
+  return out;
+}
+
+struct Csv {
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+  std::string at(std::size_t row, const std::string& column) const {
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      if (columns[i] == column) return rows.at(row).at(i);
+    }
+    ADD_FAILURE() << "no column " << column;
+    return "";
+  }
+};
+
+Csv parse(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  Csv csv;
+  std::getline(in, line);
+  csv.columns = split(line, ',');
+  while (std::getline(in, line)) csv.rows.push_back(split(line, ','));
+  return csv;
+}
+
+class CsvExportTest : public ::testing::Test {
+ protected:
+  testing::TempDir dir;
+  StoreSpec spec = testing::export_test_spec();
+  std::string path = testing::write_export_test_store(dir, spec);
+};
+
+TEST_F(CsvExportTest, WritesOneRowPerValueOfEveryCommittedConditionWithData) {
+  const StoreReader reader(path);
+  std::ostringstream out;
+  const CsvExportSummary s = write_csv_export(reader, path, out, {});
+  // 8 conditions: one pending, one failed; motion and excitation, 3 wavelengths x 6 modes each.
+  EXPECT_EQ(s.conditions, 6u);
+  EXPECT_EQ(s.failed, 1u);
+  EXPECT_EQ(s.pending, 1u);
+  EXPECT_EQ(s.rows, 6u * 3u * 6u * 2u);
+  const Csv csv = parse(out.str());
+  EXPECT_EQ(csv.columns, split(kCsvExportColumns, ','));
+  ASSERT_EQ(csv.rows.size(), s.rows);
+  for (const auto& r : csv.rows) EXPECT_EQ(r.size(), csv.columns.size());
+  EXPECT_EQ(csv.at(0, "hull"), "box barge");
+  EXPECT_EQ(csv.at(0, "quantity"), "motion");
+  EXPECT_EQ(csv.at(0, "component"), "surge");
+  EXPECT_EQ(csv.at(3 * 6, "quantity"), "excitation");
+  EXPECT_EQ(csv.at(3 * 6, "unit"), "N/m");
+}
+
+TEST_F(CsvExportTest, GivesTheStoredDoubleBackExactlyWithItsPhaseLag) {
+  const StoreReader reader(path);
+  std::ostringstream out;
+  write_csv_export(reader, path, out, {});
+  const Csv csv = parse(out.str());
+  // Row 1 * 6 + 3: condition 0, motion, wavelength 1, roll.
+  const std::size_t row = 6 + 3;
+  ASSERT_EQ(csv.at(row, "component"), "roll");
+  const std::complex<double> x = testing::test_motion(0, 1, 3);
+  EXPECT_EQ(std::strtod(csv.at(row, "real").c_str(), nullptr), x.real());
+  EXPECT_EQ(std::strtod(csv.at(row, "imag").c_str(), nullptr), x.imag());
+  EXPECT_EQ(std::strtod(csv.at(row, "wavelength_ratio").c_str(), nullptr), 1.0);
+  EXPECT_EQ(std::strtod(csv.at(row, "amplitude").c_str(), nullptr), std::abs(x));
+  // Phase lag = -arg X: a positive imaginary part leads, a negative lag.
+  EXPECT_NEAR(std::strtod(csv.at(row, "phase_lag_deg").c_str(), nullptr), -std::arg(x) * 180.0 / M_PI, 1e-12);
+  EXPECT_EQ(csv.at(row, "unit"), "1 (per k zeta_a)");
+  EXPECT_EQ(csv.at(row, "status"), "ok");
+}
+
+TEST_F(CsvExportTest, NamesTheStoreAndItsHullsForAnUnknownHull) {
+  const StoreReader reader(path);
+  std::ostringstream out;
+  try {
+    write_csv_export(reader, path, out, {"nonesuch"});
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("box barge"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CsvExport, LeavesOutTheExcitationOfAStoreWithoutCoefficients) {
+  testing::TempDir dir;
+  const std::string path = testing::write_export_test_store(dir, testing::export_test_spec(false));
+  const StoreReader reader(path);
+  std::ostringstream out;
+  const CsvExportSummary s = write_csv_export(reader, path, out, {"box barge"});
+  EXPECT_EQ(s.rows, 6u * 3u * 6u);
+  EXPECT_EQ(out.str().find(",excitation,"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace seasweep::io
