@@ -32,6 +32,12 @@ class ConfigError : public std::runtime_error {
   explicit ConfigError(const std::string& message) : std::runtime_error(message) {}
 };
 
+// An output file (report, drawing, export) that cannot be written: the message starts with its path.
+class OutputError : public std::runtime_error {
+ public:
+  explicit OutputError(const std::string& message) : std::runtime_error(message) {}
+};
+
 // An HDF5 store problem: names the file and the HDF5 path.
 class StoreError : public std::runtime_error {
  public:

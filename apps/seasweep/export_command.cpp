@@ -7,7 +7,7 @@
 
 #include "apps/seasweep/commands.hpp"
 #include "io/errors.hpp"
-#include "io/export/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 #include "io/export/csv_export.hpp"
 #include "io/export/export_support.hpp"
 #include "io/export/rao_table_export.hpp"

@@ -36,6 +36,9 @@ int main(int argc, char** argv) {
   } catch (const engine::ModelError& e) {
     std::cerr << e.what() << "\n";
     return apps::kExitInputError;
+  } catch (const io::OutputError& e) {
+    std::cerr << e.what() << "\n";
+    return apps::kExitInputError;
   } catch (const io::StoreError& e) {
     std::cerr << e.what() << "\n";
     return apps::kExitStoreError;

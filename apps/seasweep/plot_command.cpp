@@ -1,11 +1,9 @@
 // seasweep plot body-plan HULL --out FILE.svg [--ship N]
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <system_error>
 
 #include "apps/seasweep/commands.hpp"
+#include "io/atomic_file.hpp"
 #include "io/errors.hpp"
 #include "io/hull_file.hpp"
 #include "io/report/body_plan_svg.hpp"
@@ -19,30 +17,6 @@ struct BodyPlanCliOptions {
   std::size_t ship = 1;
 };
 
-// Writes beside the target and renames, so that a failure never leaves half a drawing.
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  const std::string advice =
-      ": cannot write the file (does the directory exist, is it writable, and is there space?)";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    f.flush();
-    if (!f) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw io::ConfigError(path + advice);
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw io::ConfigError(path + ": cannot replace the file: " + ec.message());
-  }
-}
-
 void run_body_plan(const BodyPlanCliOptions& o) {
   const auto ships = io::load_hull_file(o.file);
   if (o.ship < 1 || o.ship > ships.size()) {
@@ -51,7 +25,7 @@ void run_body_plan(const BodyPlanCliOptions& o) {
                           (ships.size() == 1 ? " ship" : " ships"));
   }
   const engine::ShipModel& m = ships[o.ship - 1].model;
-  write_atomically(o.out, io::body_plan_svg(m.hull, {.title = m.title}));
+  io::write_file_atomically(o.out, io::body_plan_svg(m.hull, {.title = m.title}));
   std::cerr << "wrote " << o.out << "\n";
 }
 

@@ -1,6 +1,4 @@
 // seasweep run FILE: the file's own conditions (Data Card Sets 16-20), on the sweep engine.
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -9,6 +7,7 @@
 
 #include "apps/seasweep/commands.hpp"
 #include "apps/seasweep/sweep_execution.hpp"
+#include "io/atomic_file.hpp"
 #include "io/errors.hpp"
 #include "io/report/motion_table.hpp"
 #include "io/report/smp_report.hpp"
@@ -35,34 +34,6 @@ class Collector : public engine::ResultSink {
   std::map<std::size_t, engine::ConditionResult> results;
   std::map<std::size_t, std::size_t> hulls;
 };
-
-// Writes `text` to `path` through a temporary file in the same folder and a rename, so that the
-// report appears whole or not at all.
-void write_atomically(const std::string& path, const std::string& text) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path temp =
-      target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
-  {
-    std::ofstream f(temp, std::ios::binary | std::ios::trunc);
-    if (!f) throw io::ConfigError(path + ": cannot write the report (temporary file " + temp.string() + ")");
-    f << text;
-    f.flush();
-    if (!f) {
-      f.close();
-      std::error_code ignored;
-      fs::remove(temp, ignored);
-      throw io::ConfigError(path + ": write error");
-    }
-  }
-  std::error_code e;
-  fs::rename(temp, target, e);
-  if (e) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw io::ConfigError(path + ": cannot write the report: " + e.message());
-  }
-}
 
 int run(RunOptions& o) {
   const io::SweepConfig config = io::single_file_config(o.file, o.water_density);
@@ -100,7 +71,7 @@ int run(RunOptions& o) {
     } else if (report_to_stdout) {
       std::cout << io::smp_report(config, collected.results) << std::flush;
     } else {
-      write_atomically(o.report, io::smp_report(config, collected.results));
+      io::write_file_atomically(o.report, io::smp_report(config, collected.results));
     }
   }
   return code;

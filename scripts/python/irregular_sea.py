@@ -401,6 +401,18 @@ def print_table(rows):
               f"{r['unit']:4} {r['tz_e']:8.3g} {100 * r['energy_outside']:7.3g}%")
 
 
+def save_figure(fig, path, dpi=100):
+    """Writes and closes a matplotlib figure; an unwritable path or unknown format is an InputError."""
+    import matplotlib.pyplot as plt
+    fig.tight_layout()
+    try:
+        fig.savefig(path, dpi=dpi)
+    except (OSError, ValueError) as e:
+        raise InputError(f"cannot write {path}: {e}") from None
+    finally:
+        plt.close(fig)
+
+
 def polar_plot(rows, response, path):
     """Significant amplitude of `response` versus mean heading: head seas up, waves from starboard on the
     right; the port half (open markers) mirrors the starboard headings by symmetry."""
@@ -436,13 +448,7 @@ def polar_plot(rows, response, path):
     ax.set_title(f"significant amplitude 2 sqrt(m0) of {response} [{r0['unit']}] vs heading [deg]\n"
                  f"{r0['spectrum']}, {crest}", fontsize=10)
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.05), fontsize=8)
-    fig.tight_layout()
-    try:
-        fig.savefig(path, dpi=110)
-    except (OSError, ValueError) as e:  # an unwritable path or an unknown image format
-        raise InputError(f"cannot write {path}: {e}") from None
-    finally:
-        plt.close(fig)
+    save_figure(fig, path, dpi=110)
 
 
 def main(argv=None):

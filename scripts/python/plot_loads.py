@@ -16,7 +16,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from irregular_sea import LOADS, SHEARS, InputError, Store, group_name, select  # noqa: E402
+from irregular_sea import LOADS, SHEARS, InputError, Store, group_name, save_figure, select  # noqa: E402
 
 
 def plot(path, out, hull=None, headings=None, froudes=None, steepnesses=None, ratios=None, components=LOADS):
@@ -62,13 +62,7 @@ def plot(path, out, hull=None, headings=None, froudes=None, steepnesses=None, ra
     axes[-1][0].set_xlabel("cut_x / Lpp (x aft, origin below the CG)")
     axes[0][0].legend(fontsize=8)
     fig.suptitle(f"{h.name}: sectional load amplitudes ({os.path.basename(path)})")
-    fig.tight_layout()
-    try:
-        fig.savefig(out, dpi=100)
-    except (OSError, ValueError) as e:  # an unwritable path or an unknown image format
-        raise InputError(f"cannot write {out}: {e}") from None
-    finally:
-        plt.close(fig)
+    save_figure(fig, out)
     return notes
 
 

@@ -15,7 +15,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from irregular_sea import MOTIONS, ROTATIONS, InputError, Store, select  # noqa: E402
+from irregular_sea import MOTIONS, ROTATIONS, InputError, Store, save_figure, select  # noqa: E402
 
 
 def plot(path, out, hull=None, headings=None, froudes=None, steepnesses=None, dofs=("heave", "roll", "pitch"),
@@ -59,13 +59,7 @@ def plot(path, out, hull=None, headings=None, froudes=None, steepnesses=None, do
         ax.set_xlabel(xlabel)
     axes[0][0].legend(fontsize=8)
     fig.suptitle(f"{h.name}: transfer functions ({os.path.basename(path)})")
-    fig.tight_layout()
-    try:
-        fig.savefig(out, dpi=100)
-    except (OSError, ValueError) as e:  # an unwritable path or an unknown image format
-        raise InputError(f"cannot write {out}: {e}") from None
-    finally:
-        plt.close(fig)
+    save_figure(fig, out)
     return notes
 
 

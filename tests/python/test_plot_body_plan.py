@@ -53,7 +53,7 @@ class PlotBodyPlan(unittest.TestCase):
             for out in targets:
                 p = st.run(["plot", "body-plan", WIGLEY, "--out", out], check=False)
                 self.assertEqual(p.returncode, 2, p.stderr)
-                self.assertIn(out + ": cannot write the file", p.stderr)
+                self.assertTrue(p.stderr.startswith(out + ": cannot create the file"), p.stderr)
                 self.assertFalse(os.path.exists(out), out)
                 self.assertFalse(os.path.exists(out + ".tmp"), out)
             self.assertEqual(sorted(os.listdir(d)), sorted(["file"] + (["read-only"] if os.geteuid() != 0 else [])))

@@ -1,4 +1,4 @@
-#include "io/export/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 #include <unistd.h>
 
@@ -7,13 +7,15 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "io/errors.hpp"
+
 namespace seasweep::io {
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   temp_ = path_ + ".tmp-" + std::to_string(::getpid());
   out_.open(temp_, std::ios::binary | std::ios::trunc);
   if (!out_) {
-    throw std::runtime_error(path_ + ": cannot create the file (" + std::strerror(errno) +
+    throw OutputError(path_ + ": cannot create the file (" + std::strerror(errno) +
                              "; does the directory exist and is it writable?)");
   }
 }
@@ -33,7 +35,7 @@ void AtomicFile::commit() {
     std::error_code ec;
     std::filesystem::remove(temp_, ec);
     temp_.clear();
-    throw std::runtime_error(path_ + ": cannot write the file (is there space on the disk?)");
+    throw OutputError(path_ + ": cannot write the file (is there space on the disk?)");
   }
   std::error_code ec;
   std::filesystem::rename(temp_, path_, ec);
@@ -41,7 +43,7 @@ void AtomicFile::commit() {
     const std::string why = ec.message();
     std::filesystem::remove(temp_, ec);
     temp_.clear();
-    throw std::runtime_error(path_ + ": cannot move the written file into place (" + why + ")");
+    throw OutputError(path_ + ": cannot move the written file into place (" + why + ")");
   }
   committed_ = true;
 }

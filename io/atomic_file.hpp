@@ -1,6 +1,6 @@
 #pragma once
-// An export's output file, written beside its target and renamed into place on commit(), so that
-// a failed or interrupted export never leaves half a file (docs/exports.md).
+// An output file (report, drawing, export), written beside its target and renamed into place on
+// commit(), so that a failed or interrupted command never leaves half a file.
 #include <fstream>
 #include <string>
 
@@ -8,7 +8,7 @@ namespace seasweep::io {
 
 class AtomicFile {
  public:
-  // Opens "<path>.tmp-<pid>" for writing; throws std::runtime_error naming the path if it cannot.
+  // Opens "<path>.tmp-<pid>" for writing; throws OutputError naming the path if it cannot.
   explicit AtomicFile(std::string path);
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -19,7 +19,7 @@ class AtomicFile {
   std::ostream& stream() { return out_; }
   const std::string& path() const { return path_; }
   // Flushes and closes the temporary file and renames it onto the target; throws
-  // std::runtime_error naming the path (a full disk, a read-only directory) and removes it.
+  // OutputError naming the path (a full disk, a read-only directory) and removes it.
   void commit();
 
  private:

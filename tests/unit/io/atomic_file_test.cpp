@@ -1,4 +1,4 @@
-#include "io/export/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,6 +6,8 @@
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+
+#include "io/errors.hpp"
 
 #include "tests/store_fixture/store_test_support.hpp"
 
@@ -52,7 +54,7 @@ TEST(AtomicFile, NamesThePathWhenTheDirectoryDoesNotExist) {
   try {
     AtomicFile f(path);
     FAIL() << "no error";
-  } catch (const std::runtime_error& e) {
+  } catch (const OutputError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
 }
