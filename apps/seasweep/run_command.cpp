@@ -8,6 +8,7 @@
 #include "apps/seasweep/commands.hpp"
 #include "apps/seasweep/sweep_execution.hpp"
 #include "io/atomic_file.hpp"
+#include "io/hash/sha256.hpp"
 #include "io/errors.hpp"
 #include "io/report/motion_table.hpp"
 #include "io/report/smp_report.hpp"
@@ -20,6 +21,7 @@ struct RunOptions {
   std::string csv;
   std::string report;  // "-": standard output
   bool quiet_tables = false;
+  bool coefficients = false;
   std::optional<double> water_density;
   SweepCliOptions sweep;
 };
@@ -36,7 +38,14 @@ class Collector : public engine::ResultSink {
 };
 
 int run(RunOptions& o) {
-  const io::SweepConfig config = io::single_file_config(o.file, o.water_density);
+  io::SweepConfig config = io::single_file_config(o.file, o.water_density);
+  if (o.coefficients) {
+    // Part of the stored config, so that a --resume without the flag (or with it, on a store
+    // without coefficients) is refused like any other change of outputs.
+    config.outputs.coefficients = true;
+    config.text += "\n# seasweep run --coefficients\n";
+    config.sha256 = io::sha256_hex(config.text);
+  }
   const bool report_to_stdout = o.report == "-";
   if (!o.report.empty() && !report_to_stdout) {
     const std::filesystem::path folder = std::filesystem::path(o.report).parent_path();
@@ -90,6 +99,9 @@ void add_run_command(CLI::App& app) {
       "units) to this file once every condition is done; '-' prints it instead of the motion tables");
   cmd->add_option("-o,--out", opts->sweep.out, "Also write the results into this store (HDF5)");
   cmd->add_flag("--no-tables", opts->quiet_tables, "Do not print the motion tables");
+  cmd->add_flag("--coefficients", opts->coefficients,
+                "Also store the 6x6 added mass, damping, restoring and mass matrices and the exciting forces (with --out; "
+                "`seasweep export --format wamit` needs them)");
   cmd->add_option("--water-density", opts->water_density, "Water density in kg/m^3 (default: the file's, or 1025)");
   add_sweep_options(cmd, opts->sweep);
   cmd->footer(

@@ -32,6 +32,18 @@ class CommandLine(unittest.TestCase):
         for key in ("volume", "kb", "bm_t", "gm_l", "c55"):
             self.assertAlmostEqual(toml[key], deck[key], delta=1e-6 * abs(toml[key]))
 
+    def test_run_stores_coefficients_for_a_deck_and_a_resume_without_the_flag_is_refused(self):
+        with tempfile.TemporaryDirectory() as d:
+            store = os.path.join(d, "barge.h5")
+            deck = os.path.join(st.SOURCE, "configs", "decks", "box-barge.dck")
+            st.run(["run", deck, "--out", store, "--coefficients", "--no-tables", "-q"])
+            self.assertTrue(json.loads(st.run(["inspect", store, "--json"]).stdout)["coefficients"])
+            st.run(["export", store, "--format", "wamit", "--out", d + "/"])
+            self.assertTrue(os.path.getsize(os.path.join(d, "box-barge.1")) > 0)
+            p = st.run(["run", deck, "--out", store, "--resume", "--no-tables", "-q"], check=False)
+            self.assertEqual(p.returncode, 3, p.stderr)
+            self.assertIn("refusing to resume", p.stderr)
+
     def test_bad_input_exits_2_with_the_file_and_line_first(self):
         with tempfile.TemporaryDirectory() as d:
             bad = os.path.join(d, "bad.dck")
