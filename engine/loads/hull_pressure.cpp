@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <utility>
 
 #include "engine/errors.hpp"
 #include "engine/hull/section_shape.hpp"
@@ -38,6 +39,21 @@ StationPotentials at_relative_index(std::size_t count, double t, Value value) {
   const StationPotentials a = value(i), b = value(i + 1);
   return {a.sway * (1.0 - f) + b.sway * f, a.heave * (1.0 - f) + b.heave * f, a.roll * (1.0 - f) + b.roll * f,
           a.diffraction * (1.0 - f) + b.diffraction * f};
+}
+
+// The relative position in [0, 1] of the i-th of `count` offsets.
+double relative_position(std::size_t i, std::size_t count) {
+  return count > 1 ? static_cast<double>(i) / static_cast<double>(count - 1) : 0.0;
+}
+
+// int f n_3 dl along the starboard offset polygon, f linear between the offsets (n_3 dl = dy up to
+// the sign, which cancels in the ratios it is used for).
+template <class Value>
+cd polygon_vertical_integral(const HalfContour& contour, Value f) {
+  cd sum = 0.0;
+  for (std::size_t i = 0; i + 1 < contour.size(); ++i)
+    sum += 0.5 * (f(i) + f(i + 1)) * (contour[i + 1].y - contour[i].y);
+  return sum;
 }
 
 }  // namespace
@@ -125,23 +141,67 @@ std::vector<PointPressure> hull_pressures(const StripModel& model, const Hull& h
       d3.push_back(e[s].diffraction_heave * wave_phase(station_x(strips[s].station)) / iw);
   }
 
+  // The station values forward and aft of strip s at the relative point position t, for the
+  // central differences. A strip at a free end owns the whole jump to zero at its end, as in the
+  // strip model's dG/dx (the end station carries no section and no strip): the value beyond it is
+  // minus its own, so the differences telescope over the hull to the strip model's end jumps.
+  // Across the transom the strip's own section continues (no jump; the transom term is the jump).
+  const auto neighbours = [&](std::size_t s, double t, bool port, const auto& value) {
+    const auto here = value(s, t, port);
+    auto fwd = s > 0 ? value(s - 1, t, port) : here * -1.0;
+    auto aft = s + 1 < ns ? value(s + 1, t, port) : here * -1.0;
+    if (model.transom_strip && *model.transom_strip == s) aft = here;
+    return std::pair{fwd, aft};
+  };
+  const auto heave_potential = [&](std::size_t s, double t, bool) {
+    const std::vector<ModePotentials>& offs = state.sections[s].offset_potentials;
+    const auto value = [&](std::size_t i) { return StationPotentials{0.0, offs[i].heave, 0.0, 0.0}; };
+    return at_relative_index(offs.size(), t, value).heave;
+  };
+
+  // sea-loads.md §3: f^H_3 = i w G_3 + W dG_3/dx, d/dx of the section integral of psi_3.
+  // The difference along the n-th offsets misses the change of the contour itself (about half of
+  // dG_3/dx on a Wigley hull), so the derivative of psi_3 gets lambda psi_3, lambda chosen so that
+  // the polygon integral of the pressure is the central difference of the polygon integral of
+  // psi_3, for any section shape (lambda = d ln B/dx for sections similar in y; docs/theory/sea-loads.md §4).
+  // psi_3 acts on the vertical force only, so this one condition fixes lambda; zero for a strip whose
+  // integral vanishes.
+  std::map<std::size_t, cd> heave_stretch;  // lambda (1/m) per strip with pressure points
+  for (const PressurePoint& pt : points) {
+    const std::size_t s = pt.strip;
+    if (heave_stretch.count(s)) continue;
+    const std::size_t station = strips.at(s).station;
+    const HalfContour& c = hull.stations()[station].offsets;
+    const auto own = [&](std::size_t k, double, bool) {  // int psi_3 n_3 dl on strip k's own offsets
+      const HalfContour& ck = hull.stations()[strips[k].station].offsets;
+      return polygon_vertical_integral(
+          ck, [&](std::size_t i) { return heave_potential(k, relative_position(i, ck.size()), false); });
+    };
+    const cd here = own(s, 0.0, false);
+    const auto [fwd, aft] = neighbours(s, 0.0, false, own);
+    const cd along = polygon_vertical_integral(c, [&](std::size_t i) {
+      const auto [f, a] = neighbours(s, relative_position(i, c.size()), false, heave_potential);
+      return a - f;
+    });
+    const double dx = station_x(station + 1) - station_x(station - 1);
+    heave_stretch[s] = here != cd(0.0) ? (aft - fwd - along) / (here * dx) : cd(0.0);
+  }
+
   std::vector<PointPressure> out;
   out.reserve(points.size());
   for (const PressurePoint& pt : points) {
     const std::size_t s = pt.strip, station = strips.at(s).station;
     const Station& st = hull.stations()[station];
-    const double t = st.offsets.size() > 1
-                         ? static_cast<double>(pt.offset) / static_cast<double>(st.offsets.size() - 1)
-                         : 0.0;
+    const double t = relative_position(pt.offset, st.offsets.size());
     const double x = station_x(station), x_fwd = station_x(station - 1), x_aft = station_x(station + 1);
     const bool transom = model.transom_strip && *model.transom_strip == s;
-    // Central differences between the neighbouring stations: the end stations carry no section
-    // (zero potential); across the transom the strip's own section continues (no jump).
+    // Central differences between the neighbouring stations; the diffraction potential continued
+    // across the transom keeps its phase.
     const StationPotentials here = potentials(s, t, pt.port);
-    const StationPotentials fwd = s > 0 ? potentials(s - 1, t, pt.port) : StationPotentials{};
-    StationPotentials aft = s + 1 < ns ? potentials(s + 1, t, pt.port) : StationPotentials{};
-    if (transom) aft = {here.sway, here.heave, here.roll, here.diffraction * wave_phase(x_aft - x)};
-    const StationPotentials dx = (aft - fwd) * (1.0 / (x_aft - x_fwd));
+    auto [fwd, aft] = neighbours(s, t, pt.port, potentials);
+    if (transom) aft.diffraction *= wave_phase(x_aft - x);
+    StationPotentials dx = (aft - fwd) * (1.0 / (x_aft - x_fwd));
+    dx.heave += heave_stretch.at(s) * here.heave;
 
     PointPressure p;
     // pressure.md §2: the incident wave and the hydrostatic part due to the motion.
@@ -163,8 +223,8 @@ std::vector<PointPressure> hull_pressures(const StripModel& model, const Hull& h
           -rho * (iw * here.diffraction + inflow * dx.diffraction);  // p = -rho (i w + W d/dx) phi_D
     } else {
       const double beam = 2.0 * section_properties(st.offsets, st.kind).half_beam;
-      const cd d_fwd = s > 0 ? d3[s - 1] : cd(0.0);
-      const cd d_aft = transom ? d3[s] * wave_phase(x_aft - x) : (s + 1 < ns ? d3[s + 1] : cd(0.0));
+      const cd d_fwd = s > 0 ? d3[s - 1] : -d3[s];
+      const cd d_aft = transom ? d3[s] * wave_phase(x_aft - x) : (s + 1 < ns ? d3[s + 1] : -d3[s]);
       const cd force =
           iw * d3[s] + inflow * (d_aft - d_fwd) / (x_aft - x_fwd);  // f^D_3 = D_3 + W d(D_3/(i w))/dx
       p.diffraction = beam > 0.0 ? force / beam : cd(0.0);

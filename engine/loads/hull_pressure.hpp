@@ -48,7 +48,11 @@ struct PointPressure {
 // p_k = -rho [(i w p_k + W p_k') phi0_J + W p_k d(phi0_J)/dx]. The potentials are those at the offset
 // points (SectionState::offset_potentials); d/dx is the central difference between the
 // neighbouring stations along the point of the same relative position (the n-th offset, pdstrip's
-// streamline), with zero potential at the end stations and none across the transom. A wavelength
+// streamline). A strip at a free end takes the whole jump to zero at its end (the value beyond it
+// is minus its own, as the strip model's dG/dx); across the transom the section continues (no jump).
+// For the heave potential d/dx also carries the change of the contour, so that the pressure
+// integrated along the offset polygon is the central difference of the section integral, as in the
+// sectional vertical force f^H_3 = i w G_3 + W dG_3/dx (docs/theory/sea-loads.md §4). A wavelength
 // that was not computed gives NaN. The uniform diffraction pressure is f^D_3 / B with
 // f^D_3 = D_3 + W d(D_3 / i w)/dx by the same differences (zero for a submerged section). Throws ModelError
 // or NumericalError.

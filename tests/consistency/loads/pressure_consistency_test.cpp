@@ -3,10 +3,12 @@
 // waves they tend to rho g times the relative wave elevation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <tuple>
+#include <utility>
 
 #include "engine/loads/hull_pressure.hpp"
 #include "engine/loads/sectional_excitation.hpp"
@@ -18,22 +20,21 @@ namespace {
 using cd = std::complex<double>;
 
 // The pressures are integrated by the trapezoidal rule over the 8 segments between offsets, the
-// forces over the panels by the rules of the section solver: the quadratures differ by about
-// (segment / radius of curvature)^2 / 12, below 1 % for 9 offsets; the speed terms add the
-// streamline approximation of d/dx near midship, where the hull is nearly prismatic.
+// forces over the panels by the rules of the section solver; at speed the pressure's d/dx is the
+// section integral's (hull_pressure.cpp), so what is left is that quadrature difference, second
+// order in the offset spacing: measured 0.65 % at Fn 0 and 0.84 % at Fn 0.2 (encounter frequency
+// up to 6.8 rad/s), 0.17 % and 0.25 % with 17 offsets, independent of the station spacing.
 constexpr double kSectionTolerance = 0.01;
-// At speed the streamline difference d/dx (the n-th offsets of the neighbouring stations, not the
-// same contour) adds about 0.5 % in oblique seas.
-constexpr double kSectionToleranceAtSpeed = 0.015;
 // The strip diffraction potential varies steeply near the waterline and the keel; the trapezoidal
 // rule over 9 offsets misses D_3 by 8 % at lambda/L = 0.5 and 3 % at 2, while the same potential at
 // the panel midpoints reproduces it to 3e-5 (section_diffraction_test.cpp): a quadrature bound.
 constexpr double kStripDiffractionTolerance = 0.1;
 // The uniform diffraction pressure integrates to the sectional diffraction force by construction.
 constexpr double kRoundOff = 1e-12;
-// Over the hull the station values stand for their strips (midpoint rule in x): (k l)^2 / 24 at
-// lambda/L = 1 with 16 strips is 3e-3, plus the section quadrature above.
-constexpr double kHullTolerance = 0.015;
+// Over the hull the station values stand for their strips (midpoint rule in x) where the strip
+// model integrates the wave phase exactly: measured 0.70 % (F3, head seas, lambda/L = 1), 0.19 %
+// with 33 stations; the speed terms telescope to the strip model's end jumps and transom term.
+constexpr double kHullTolerance = 0.01;
 
 const std::vector<double> kRatios = {1.0, 2.0};
 
@@ -86,7 +87,10 @@ struct Expected {
 };
 
 // The sectional vertical force of sea-loads.md §3 at the station of `strip`, with dG/dx and
-// d(D/(i w))/dx by the central differences the pressures use (product rule for p_k).
+// d(D/(i w))/dx by central differences of the sectional coefficients (product rule for p_k), zero
+// beyond the end stations. At a free-end strip the pressures take the whole jump to zero (the strip
+// model's), this reference half of it: the sections are checked near midship, the ends through
+// the hull integral.
 Expected sectional_force(const test::LoadsCase& c, const WavelengthState& s, std::size_t strip) {
   const Hull& hull = c.ship.hull;
   const StripModel& m = c.prepared.model;
@@ -133,6 +137,7 @@ TEST_P(SectionForce, PressuresIntegrateToTheSectionalVerticalForceNearMidship) {
   const std::size_t mid = c.ship.hull.strips().size() / 2;
   const std::vector<PressurePoint> points =
       pressure_points(m, c.ship.hull, {static_cast<int>(mid), static_cast<int>(mid + 1)});
+  double worst_radiation = 0.0, worst_total = 0.0;
   for (const WavelengthState& s : test::solved_states(c.prepared, {heading, froude, 50.0}, kRatios)) {
     const std::vector<PointPressure> p = hull_pressures(m, c.ship.hull, c.prepared.table, s, points);
     for (std::size_t strip : {mid - 1, mid}) {
@@ -149,13 +154,16 @@ TEST_P(SectionForce, PressuresIntegrateToTheSectionalVerticalForceNearMidship) {
       EXPECT_NEAR(std::abs(hs - f.hydrostatic), 0.0, kRoundOff * scale) << "hydrostatic part";
       EXPECT_LT(std::abs(fk - f.froude_krylov), kSectionTolerance * scale)
           << "incident, lambda/L = " << s.wavelength_ratio;
-      const double tolerance = froude > 0.0 ? kSectionToleranceAtSpeed : kSectionTolerance;
-      EXPECT_LT(std::abs(rad - f.radiation), tolerance * scale)
+      EXPECT_LT(std::abs(rad - f.radiation), kSectionTolerance * scale)
           << "radiation, lambda/L = " << s.wavelength_ratio;
-      EXPECT_LT(std::abs(fk + dif + rad + hs - total), tolerance * scale)
+      EXPECT_LT(std::abs(fk + dif + rad + hs - total), kSectionTolerance * scale)
           << "total, lambda/L = " << s.wavelength_ratio;
+      worst_radiation = std::max(worst_radiation, std::abs(rad - f.radiation) / scale);
+      worst_total = std::max(worst_total, std::abs(fk + dif + rad + hs - total) / scale);
     }
   }
+  std::cout << "heading " << heading << ", Fn " << froude << ": radiation " << worst_radiation << ", total "
+            << worst_total << " of the component sum (worst of the two sections)\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(HeadAndObliqueSeas, SectionForce,
@@ -165,8 +173,9 @@ TEST(HullPressures, IntegrateOverTheHullToTheExcitingHeaveForceAndPitchMoment) {
   const test::LoadsCase& c = wigley();
   const StripModel& m = c.prepared.model;
   const std::vector<PressurePoint> points = pressure_points(m, c.ship.hull, all_sections(c.ship.hull));
-  for (double froude : {0.0, 0.2}) {
-    for (const WavelengthState& s : test::solved_states(c.prepared, {180.0, froude, 50.0}, kRatios)) {
+  for (const auto& [heading, froude] : {std::pair{180.0, 0.0}, {180.0, 0.2}, {135.0, 0.0}, {135.0, 0.2}}) {
+    double worst3 = 0.0, worst5 = 0.0;
+    for (const WavelengthState& s : test::solved_states(c.prepared, {heading, froude, 50.0}, kRatios)) {
       const std::vector<PointPressure> p = hull_pressures(m, c.ship.hull, c.prepared.table, s, points);
       const std::vector<SectionalExcitation> e =
           sectional_excitation(c.prepared.table, s.sections, s.wave, m.density, m.gravity);
@@ -184,11 +193,15 @@ TEST(HullPressures, IntegrateOverTheHullToTheExcitingHeaveForceAndPitchMoment) {
       }
       const Vector6cd F = s.excitation.total();
       EXPECT_LT(std::abs(f3 - F(2)), kHullTolerance * std::abs(F(2)))
-          << "Fn " << froude << ", lambda/L = " << s.wavelength_ratio;
+          << "heading " << heading << ", Fn " << froude << ", lambda/L = " << s.wavelength_ratio;
       // The pressures act on the sections only; the z n1 moment of the surge pressure is not in them.
       EXPECT_LT(std::abs(f5 - (F(4) - surge_moment)), kHullTolerance * std::abs(F(4)))
-          << "Fn " << froude << ", lambda/L = " << s.wavelength_ratio;
+          << "heading " << heading << ", Fn " << froude << ", lambda/L = " << s.wavelength_ratio;
+      worst3 = std::max(worst3, std::abs(f3 - F(2)) / std::abs(F(2)));
+      worst5 = std::max(worst5, std::abs(f5 - (F(4) - surge_moment)) / std::abs(F(4)));
     }
+    std::cout << "heading " << heading << ", Fn " << froude << ": hull F3 " << worst3 << ", F5 " << worst5
+              << " (worst relative error)\n";
   }
 }
 
