@@ -4,6 +4,7 @@ Runs scripts/demo into a temporary directory (with the build this test belongs t
 demo's build step has nothing to do), then every command of the README's demo block, as written,
 with build/demo pointing at that directory."""
 import os
+import re
 import shlex
 import shutil
 import subprocess
@@ -20,11 +21,13 @@ import seasweep_testing as st  # noqa: E402
 BUILD = os.environ.get("SEASWEEP_BUILD_DIR", os.path.dirname(os.path.dirname(os.path.dirname(st.BINARY))))
 
 
-def readme_demo_commands():
+def readme_commands(block_name):
+    """The lines of a README code block between <!-- NAME --> and <!-- end NAME -->, without comments."""
     with open(os.path.join(st.SOURCE, "README.md")) as f:
         text = f.read()
-    block = text.split("<!-- demo-commands -->", 1)[1].split("<!-- end demo-commands -->", 1)[0]
-    return [line for line in block.splitlines() if line and not line.startswith("```")]
+    block = text.split(f"<!-- {block_name} -->", 1)[1].split(f"<!-- end {block_name} -->", 1)[0]
+    return [re.split(r"\s#\s", line, maxsplit=1)[0].strip() for line in block.splitlines()
+            if line and not line.startswith("```")]
 
 
 class Demo(unittest.TestCase):
@@ -63,7 +66,7 @@ class Demo(unittest.TestCase):
             self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
 
     def test_the_readme_commands_run_on_the_demo_store(self):
-        commands = readme_demo_commands()
+        commands = readme_commands("demo-commands")
         self.assertGreaterEqual(len(commands), 4)
         for line in commands:
             args = [a.replace("build/apps/seasweep/seasweep", st.BINARY).replace("build/demo", self.dir)
@@ -77,6 +80,21 @@ class Demo(unittest.TestCase):
             first = f.readline().split()
         self.assertEqual(len(first), 5)  # PER I J Abar Bbar
         self.assertTrue(os.path.getsize(os.path.join(self.dir, "series60-rao.png")) > 1000)
+
+    def test_the_readme_command_examples_run(self):
+        # In a scratch folder that sees the repository's configs, so that outputs land there.
+        work = os.path.join(self.dir, "cli")
+        os.makedirs(work)
+        os.symlink(os.path.join(st.SOURCE, "configs"), os.path.join(work, "configs"))
+        commands = readme_commands("cli-commands")
+        self.assertGreaterEqual(len(commands), 10)
+        for line in commands:
+            args = shlex.split(line)
+            self.assertEqual(args[0], "seasweep", line)
+            p = subprocess.run([st.BINARY] + args[1:], capture_output=True, text=True, cwd=work)
+            self.assertEqual(p.returncode, 0, f"{line}\n{p.stdout}\n{p.stderr}")
+        for out in ("wigley-3.csv", "quickstart.h5", "quickstart.2.h5", "s60.svg", os.path.join("wamit", "series60-cb070.1")):
+            self.assertTrue(os.path.getsize(os.path.join(work, out)) > 0, out)
 
 
 if __name__ == "__main__":
