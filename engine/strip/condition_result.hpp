@@ -28,6 +28,19 @@ enum class ConditionStatus : std::int8_t {
   internal_error = -3,
 };
 
+// The status's name, as the store's flag_meanings spell it.
+constexpr const char* status_name(ConditionStatus s) {
+  switch (s) {
+    case ConditionStatus::not_computed: return "not_computed";
+    case ConditionStatus::ok: return "ok";
+    case ConditionStatus::ok_with_warnings: return "ok_with_warnings";
+    case ConditionStatus::numerical_failure: return "numerical_failure";
+    case ConditionStatus::invalid_input: return "invalid_input";
+    case ConditionStatus::internal_error: return "internal_error";
+  }
+  return "unknown";
+}
+
 inline constexpr int kDegreesOfFreedom = 6;  // surge, sway, heave, roll, pitch, yaw
 inline constexpr int kLoadComponents = 5;    // V2 horizontal shear, V3 vertical shear, V4 torsion, V5, V6 bending
 

@@ -41,7 +41,7 @@ class RowWriter {
       : out_(out), c_(c), ratios_(ratios) {
     prefix_ = csv_field(hull) + "," + format_exact(c.condition.heading_deg) + "," +
               format_exact(c.condition.froude_number) + "," + format_exact(c.condition.wave_steepness) + ",";
-    status_ = status_name(c.status);
+    status_ = engine::status_name(c.status);
   }
 
   void row(std::size_t w, const char* quantity, const char* component, const std::string& location, double x,

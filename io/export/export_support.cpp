@@ -79,24 +79,6 @@ bool holds_data(const StoredCondition& c) {
          (c.status == engine::ConditionStatus::ok || c.status == engine::ConditionStatus::ok_with_warnings);
 }
 
-std::string status_name(engine::ConditionStatus s) {
-  switch (s) {
-    case engine::ConditionStatus::not_computed:
-      return "not_computed";
-    case engine::ConditionStatus::ok:
-      return "ok";
-    case engine::ConditionStatus::ok_with_warnings:
-      return "ok_with_warnings";
-    case engine::ConditionStatus::numerical_failure:
-      return "numerical_failure";
-    case engine::ConditionStatus::invalid_input:
-      return "invalid_input";
-    case engine::ConditionStatus::internal_error:
-      return "internal_error";
-  }
-  return "unknown";
-}
-
 std::string format_exact(double value) {
   if (std::isnan(value)) return "nan";
   char buf[40];

@@ -50,7 +50,6 @@ double hull_attribute(const HullInfo& hull, const std::string& name, double fall
 // committed with NaN data).
 bool holds_data(const StoredCondition& c);
 
-std::string status_name(engine::ConditionStatus status);
 
 // "%.17g" (the double back exactly), and "nan" for any NaN.
 std::string format_exact(double value);

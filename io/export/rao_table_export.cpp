@@ -136,7 +136,7 @@ std::vector<RaoTableFile> make_rao_tables(const StoreReader& reader, const std::
           }
           const StoredCondition c = reader.condition(id);
           if (!holds_data(c)) {
-            notes.push_back(where + ": failed (" + status_name(c.status) + "), left out");
+            notes.push_back(where + ": failed (" + engine::status_name(c.status) + "), left out");
             continue;
           }
           std::vector<double> skipped;

@@ -109,7 +109,7 @@ HullSelection select_conditions(const StoreReader& reader, const std::string& st
       }
       StoredCondition c = reader.condition(id);
       if (!holds_data(c)) {
-        left_out.push_back(where + ": failed (" + status_name(c.status) + "), left out");
+        left_out.push_back(where + ": failed (" + engine::status_name(c.status) + "), left out");
         continue;
       }
       sel.conditions.push_back(std::move(c));

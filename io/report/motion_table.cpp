@@ -11,25 +11,13 @@ constexpr const char* kModeNames[engine::kDegreesOfFreedom] = {"surge", "sway", 
 
 double lag_deg(std::complex<double> x) { return -std::arg(x) * 180.0 / M_PI; }
 
-std::string status_name(engine::ConditionStatus s) {
-  switch (s) {
-    case engine::ConditionStatus::not_computed: return "not_computed";
-    case engine::ConditionStatus::ok: return "ok";
-    case engine::ConditionStatus::ok_with_warnings: return "ok_with_warnings";
-    case engine::ConditionStatus::numerical_failure: return "numerical_failure";
-    case engine::ConditionStatus::invalid_input: return "invalid_input";
-    case engine::ConditionStatus::internal_error: return "internal_error";
-  }
-  return "unknown";
-}
-
 }  // namespace
 
 void print_motion_table(std::ostream& out, const std::string& hull, const engine::ConditionResult& r,
                         const std::vector<double>& ratios) {
   char line[512];
   std::snprintf(line, sizeof line, "%s: heading %.1f deg, Fn %.3f, lambda/H %.0f  [%s]\n", hull.c_str(), r.condition.heading_deg,
-                r.condition.froude_number, r.condition.wave_steepness, status_name(r.status).c_str());
+                r.condition.froude_number, r.condition.wave_steepness, engine::status_name(r.status));
   out << line;
   if (!r.message.empty()) out << "  note: " << r.message << "\n";
   out << "  lambda/L  omega_e     surge         sway          heave         roll          pitch         yaw\n";
@@ -61,7 +49,7 @@ void write_motion_csv(std::ostream& out, const std::string& hull, const engine::
       const auto x = r.motion[w * engine::kDegreesOfFreedom + j];
       std::snprintf(line, sizeof line, "%s,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%.17g,%.17g,%.17g,%s\n", hull.c_str(),
                     r.condition.heading_deg, r.condition.froude_number, r.condition.wave_steepness, ratios[w],
-                    r.encounter_frequency[w], kModeNames[j], std::abs(x), lag_deg(x), x.real(), x.imag(), status_name(r.status).c_str());
+                    r.encounter_frequency[w], kModeNames[j], std::abs(x), lag_deg(x), x.real(), x.imag(), engine::status_name(r.status));
       out << line;
     }
   }

@@ -1,6 +1,7 @@
 #include "io/report/smp_report.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <complex>
 #include <cstdarg>
@@ -90,22 +91,11 @@ double lag_deg(cd x) {
   return d;
 }
 
+// SMP prints in capitals: the store's status name with spaces.
 std::string status_text(engine::ConditionStatus s) {
-  switch (s) {
-    case engine::ConditionStatus::not_computed:
-      return "NOT COMPUTED";
-    case engine::ConditionStatus::ok:
-      return "OK";
-    case engine::ConditionStatus::ok_with_warnings:
-      return "OK WITH WARNINGS";
-    case engine::ConditionStatus::numerical_failure:
-      return "NUMERICAL FAILURE";
-    case engine::ConditionStatus::invalid_input:
-      return "INVALID INPUT";
-    case engine::ConditionStatus::internal_error:
-      return "INTERNAL ERROR";
-  }
-  return "UNKNOWN";
+  std::string t = engine::status_name(s);
+  for (char& c : t) c = c == '_' ? ' ' : static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return t;
 }
 
 bool has_results(const engine::ConditionResult& r) {
