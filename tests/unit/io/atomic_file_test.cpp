@@ -8,7 +8,6 @@
 #include <stdexcept>
 
 #include "io/errors.hpp"
-
 #include "tests/store_fixture/store_test_support.hpp"
 
 namespace seasweep::io {
