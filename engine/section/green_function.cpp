@@ -61,6 +61,22 @@ int subpanel_count(double k, double length) {
 
 Point2 reflect(Point2 p) { return {p.y, -p.z}; }
 
+// Calls node(q, weight) at every quadrature node of the panel's wave remainder: the rule of
+// remainder_rule() on each of subpanel_count() equal subpanels.
+template <class Node>
+void for_each_remainder_node(const Panel& panel, Point2 p, double k, const GaussRule& rule, Node node) {
+  const GaussRule& used = remainder_rule(panel, p, rule);
+  const int sub = subpanel_count(k, panel.length);
+  const double half = 0.5 * panel.length / sub;
+  for (int m = 0; m < sub; ++m) {
+    const double centre = (2.0 * m + 1.0) * half;
+    for (std::size_t g = 0; g < used.nodes.size(); ++g) {
+      const double arc = centre + half * used.nodes[g];
+      node(Point2{panel.start.y + arc * panel.tangent.y, panel.start.z + arc * panel.tangent.z}, half * used.weights[g]);
+    }
+  }
+}
+
 }  // namespace
 
 GaussRule gauss_legendre(int points) {
@@ -92,6 +108,7 @@ GaussRule gauss_legendre(int points) {
 }
 
 std::complex<double> green_function(double k, Point2 p, Point2 q) {
+  // frank-close-fit.md §2, boxed form: G = ln r1 - ln r3 - 2 Re F + W.
   const RemainderPieces w = remainder_pieces(k, p, q);
   const double r1 = std::hypot(p.y - q.y, p.z - q.z);
   return std::log(r1) - w.log_r3 - 2.0 * w.re_f + w.wave;
@@ -143,21 +160,12 @@ SourceIntegral source_panel_integral(const Panel& panel, Point2 p, double k, con
   out.value = direct.value + image.value;
   out.dy = direct.dy + image.dy;
   out.dz = direct.dz - image.dz;
-  const GaussRule& used = remainder_rule(panel, p, rule);
-  const int sub = subpanel_count(k, panel.length);
-  const double half = 0.5 * panel.length / sub;
-  for (int m = 0; m < sub; ++m) {
-    const double centre = (2.0 * m + 1.0) * half;
-    for (std::size_t g = 0; g < used.nodes.size(); ++g) {
-      const double arc = centre + half * used.nodes[g];
-      const Point2 q{panel.start.y + arc * panel.tangent.y, panel.start.z + arc * panel.tangent.z};
-      const WaveRemainder r = wave_remainder(k, p, q);
-      const double weight = half * used.weights[g];
-      out.value += weight * r.value;
-      out.dy += weight * r.dy;
-      out.dz += weight * r.dz;
-    }
-  }
+  for_each_remainder_node(panel, p, k, rule, [&](Point2 q, double weight) {
+    const WaveRemainder r = wave_remainder(k, p, q);
+    out.value += weight * r.value;
+    out.dy += weight * r.dy;
+    out.dz += weight * r.dz;
+  });
   return out;
 }
 
@@ -166,18 +174,10 @@ std::complex<double> source_panel_potential(const Panel& panel, Point2 p, double
   const double image = log_segment_integral(panel, reflect(p)).value;
   if (!std::isfinite(k)) return direct - image;
   cd value = direct + image;
-  const GaussRule& used = remainder_rule(panel, p, rule);
-  const int sub = subpanel_count(k, panel.length);
-  const double half = 0.5 * panel.length / sub;
-  for (int m = 0; m < sub; ++m) {
-    const double centre = (2.0 * m + 1.0) * half;
-    for (std::size_t g = 0; g < used.nodes.size(); ++g) {
-      const double arc = centre + half * used.nodes[g];
-      const Point2 q{panel.start.y + arc * panel.tangent.y, panel.start.z + arc * panel.tangent.z};
-      const RemainderPieces w = remainder_pieces(k, p, q);
-      value += half * used.weights[g] * (-2.0 * w.log_r3 - 2.0 * w.re_f + w.wave);
-    }
-  }
+  for_each_remainder_node(panel, p, k, rule, [&](Point2 q, double weight) {
+    const RemainderPieces w = remainder_pieces(k, p, q);
+    value += weight * (-2.0 * w.log_r3 - 2.0 * w.re_f + w.wave);  // wave_remainder's value
+  });
   return value;
 }
 

@@ -401,6 +401,15 @@ def print_table(rows):
               f"{r['unit']:4} {r['tz_e']:8.3g} {100 * r['energy_outside']:7.3g}%")
 
 
+def add_plot_selection_arguments(parser):
+    """The store and condition selection the plot scripts share."""
+    parser.add_argument("store")
+    parser.add_argument("--hull", help="hull name (default: the first)")
+    parser.add_argument("--heading", type=float, nargs="+", help="headings [deg] (default: all)")
+    parser.add_argument("--froude", type=float, nargs="+", help="Froude numbers (default: all)")
+    parser.add_argument("--steepness", type=float, nargs="+", help="wave steepness lambda/H (default: all)")
+
+
 def save_figure(fig, path, dpi=100):
     """Writes and closes a matplotlib figure; an unwritable path or unknown format is an InputError."""
     import matplotlib.pyplot as plt

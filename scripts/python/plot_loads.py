@@ -16,7 +16,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from irregular_sea import LOADS, SHEARS, InputError, Store, group_name, save_figure, select  # noqa: E402
+from irregular_sea import (  # noqa: E402
+    LOADS, SHEARS, InputError, Store, add_plot_selection_arguments, group_name, save_figure, select)
 
 
 def plot(path, out, hull=None, headings=None, froudes=None, steepnesses=None, ratios=None, components=LOADS):
@@ -68,11 +69,7 @@ def plot(path, out, hull=None, headings=None, froudes=None, steepnesses=None, ra
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("store")
-    parser.add_argument("--hull", help="hull name (default: the first)")
-    parser.add_argument("--heading", type=float, nargs="+", help="headings [deg] (default: all)")
-    parser.add_argument("--froude", type=float, nargs="+", help="Froude numbers (default: all)")
-    parser.add_argument("--steepness", type=float, nargs="+", help="wave steepness lambda/H (default: all)")
+    add_plot_selection_arguments(parser)
     parser.add_argument("--ratio", type=float, nargs="+", help="wavelength ratios lambda/Lpp (default: nearest 1)")
     parser.add_argument("--component", nargs="+", default=list(LOADS), help="default: V2 V3 V4 V5 V6")
     parser.add_argument("--out", required=True, metavar="FILE.png")

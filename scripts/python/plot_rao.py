@@ -15,7 +15,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from irregular_sea import MOTIONS, ROTATIONS, InputError, Store, save_figure, select  # noqa: E402
+from irregular_sea import (  # noqa: E402
+    MOTIONS, ROTATIONS, InputError, Store, add_plot_selection_arguments, save_figure, select)
 
 
 def plot(path, out, hull=None, headings=None, froudes=None, steepnesses=None, dofs=("heave", "roll", "pitch"),
@@ -65,11 +66,7 @@ def plot(path, out, hull=None, headings=None, froudes=None, steepnesses=None, do
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("store")
-    parser.add_argument("--hull", help="hull name (default: the first)")
-    parser.add_argument("--heading", type=float, nargs="+", help="headings [deg] (default: all)")
-    parser.add_argument("--froude", type=float, nargs="+", help="Froude numbers (default: all)")
-    parser.add_argument("--steepness", type=float, nargs="+", help="wave steepness lambda/H (default: all)")
+    add_plot_selection_arguments(parser)
     parser.add_argument("--dof", nargs="+", default=["heave", "roll", "pitch"], help="default: heave roll pitch")
     parser.add_argument("--x", choices=["ratio", "omega"], default="ratio", help="abscissa: lambda/Lpp or omega")
     parser.add_argument("--out", required=True, metavar="FILE.png")
