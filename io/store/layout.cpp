@@ -4,6 +4,7 @@
 #include <hdf5_hl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -136,23 +137,10 @@ class Creator {
     std::vector<std::string> hull_names;
     for (const HullInfo& h : spec_.hulls) hull_names.push_back(h.name);
     root_scales_.scales["hull"] = string_scale(root, "/", "hull", hull_names, "hull name, in sweep order");
-    root_scales_.scales["heading"] =
-        numeric_scale(root, "/", "heading", spec_.headings_deg, "degree",
-                      "wave heading: 180 head seas, 90 beam seas, 0 following seas");
-    root_scales_.scales["froude_number"] =
-        numeric_scale(root, "/", "froude_number", spec_.froude_numbers, "1", "Froude number V / sqrt(g Lpp)");
-    root_scales_.scales["wave_steepness"] =
-        numeric_scale(root, "/", "wave_steepness", spec_.wave_steepness, "1",
-                      "wave steepness lambda/H (SMP INWSTP); wave slope in degrees = 180 / (lambda/H)");
-    root_scales_.scales["wavelength_ratio"] = numeric_scale(
-        root, "/", "wavelength_ratio", spec_.wavelength_ratios, "1", "wavelength ratio lambda / Lpp");
-    root_scales_.scales["dof"] = string_scale(root, "/", "dof", kDofNames, "degree of freedom (mode 1-6)");
-    if (spec_.coefficients) {
-      root_scales_.scales["dof_j"] =
-          string_scale(root, "/", "dof_j", kDofNames, "degree of freedom of the motion (column j of a 6 x 6 matrix)");
-    }
-    root_scales_.scales["complex"] =
-        string_scale(root, "/", "complex", kComplexNames, "real and imaginary part of a complex amplitude");
+    for (const char* name : {"heading", "froude_number", "wave_steepness", "wavelength_ratio", "dof"})
+      root_scales_.scales[name] = axis(root, "/", name);
+    if (spec_.coefficients) root_scales_.scales["dof_j"] = axis(root, "/", "dof_j");
+    root_scales_.scales["complex"] = axis(root, "/", "complex");
 
     // forward_speed: known up front from the axes.
     {
@@ -186,6 +174,28 @@ class Creator {
   }
 
  private:
+  // A root axis (a dimension scale and coordinate variable) in group `loc`: the root's own, or a
+  // hull group's copy of it (hull_group_axes()).
+  hid_t axis(hid_t loc, const std::string& group, const std::string& name) {
+    if (name == "heading")
+      return numeric_scale(loc, group, name, spec_.headings_deg, "degree",
+                           "wave heading: 180 head seas, 90 beam seas, 0 following seas");
+    if (name == "froude_number")
+      return numeric_scale(loc, group, name, spec_.froude_numbers, "1", "Froude number V / sqrt(g Lpp)");
+    if (name == "wave_steepness")
+      return numeric_scale(loc, group, name, spec_.wave_steepness, "1",
+                           "wave steepness lambda/H (SMP INWSTP); wave slope in degrees = 180 / (lambda/H)");
+    if (name == "wavelength_ratio")
+      return numeric_scale(loc, group, name, spec_.wavelength_ratios, "1", "wavelength ratio lambda / Lpp");
+    if (name == "dof") return string_scale(loc, group, name, kDofNames, "degree of freedom (mode 1-6)");
+    if (name == "dof_j")
+      return string_scale(loc, group, name, kDofNames,
+                          "degree of freedom of the motion (column j of a 6 x 6 matrix)");
+    if (name == "complex")
+      return string_scale(loc, group, name, kComplexNames, "real and imaginary part of a complex amplitude");
+    throw StoreError(file_, join(group, name), "not a root axis");
+  }
+
   // A dimension scale that is also a coordinate variable.
   hid_t numeric_scale(hid_t loc, const std::string& group, const std::string& name,
                       const std::vector<double>& values, const std::string& units,
@@ -380,6 +390,9 @@ class Creator {
 
     ScaleScope scope;
     scope.parent = &root_scales_;
+    // The group's own copies of the root axes: netCDF readers resolve a subgroup variable's
+    // dimensions through the root's scales, but xarray takes coordinates only from the group.
+    for (const std::string& a : hull_group_axes(spec_)) scope.scales[a] = axis(g.get(), gpath, a);
     scope.scales["station"] = bare_dimension(g.get(), gpath, "station", h.station_x.size());
     if (!h.cut_x.empty()) scope.scales["cut"] = bare_dimension(g.get(), gpath, "cut", h.cut_x.size());
     if (spec_.loads) {
@@ -613,8 +626,9 @@ void create_hull_table(const OpenStore& store, std::size_t hull_index, const Hul
     scope.scales[name] = open.back().get();
   };
   for (const char* n :
-       {"hull", "heading", "froude_number", "wave_steepness", "wavelength_ratio", "dof", "complex"})
+       {"hull", "heading", "froude_number", "wave_steepness", "wavelength_ratio", "dof", "dof_j", "complex"})
     add(root_scope, "/", n);
+  for (const std::string& n : hull_group_axes(spec)) add(hull_scope, gpath, n);
   for (const char* n : {"station", "cut", "load_component", "pressure_point"}) add(hull_scope, gpath, n);
   h5::Group g = h5::open_group(store.file(), gpath, {store.path(), gpath});
   const h5::Where w{store.path(), gpath + "/" + partial};
@@ -627,7 +641,7 @@ void create_hull_table(const OpenStore& store, std::size_t hull_index, const Hul
   h5::check(H5Lmove(g.get(), partial.c_str(), g.get(), table.group.c_str(), H5P_DEFAULT, H5P_DEFAULT), w, "H5Lmove");
 }
 
-StoreSpec read_spec(hid_t file, const std::string& path) {
+StoreSpec read_spec(hid_t file, const std::string& path, std::int64_t schema_version) {
   const h5::Where w{path, "/"};
   h5::Group root = h5::open_group(file, "/", w);
   StoreSpec s;
@@ -679,7 +693,10 @@ StoreSpec read_spec(hid_t file, const std::string& path) {
     }
     h.station_x = read_doubles(g.get(), "station_x", gw);
     if (h5::link_exists(g.get(), "cut_x")) h.cut_x = read_doubles(g.get(), "cut_x", gw);
-    if (h5::link_exists(g.get(), "load")) loads = true;
+    static const VariableDescriptor& sectional_load = *std::find_if(
+        condition_variables().begin(), condition_variables().end(),
+        [](const VariableDescriptor& v) { return v.name == "sectional_load"; });
+    if (h5::link_exists(g.get(), stored_name(sectional_load, schema_version))) loads = true;
     if (h5::link_exists(g.get(), "added_mass")) coefficients = true;
     if (h5::link_exists(g.get(), "pressure")) {
       pressures = true;
@@ -818,12 +835,25 @@ OpenStore OpenStore::open(const std::string& path, Access access, const std::str
       throw StoreError(path, "/", "not a SeaSweep store (no schema_version attribute)");
     }
     const std::int64_t version = h5::read_int_attribute(root.get(), names::kSchemaVersion, w);
-    if (version != kStoreSchemaVersion) {
+    if (version < kOldestReadableSchemaVersion || version > kStoreSchemaVersion) {
       throw StoreError(path, "/",
                        "schema_version is " + std::to_string(version) + " but this program reads " +
+                           std::to_string(kOldestReadableSchemaVersion) + " to " +
                            std::to_string(kStoreSchemaVersion));
     }
-    s.spec_ = read_spec(s.file(), path);
+    if (access == Access::read_write && version != kStoreSchemaVersion) {
+      // An older store is read (and merged into a new one), never written: a resume would leave
+      // a file mixing two layouts.
+      throw StoreError(path, "/",
+                       "the store has schema_version " + std::to_string(version) + " (written by seasweep " +
+                           text_attr_or(root.get(), "seasweep_version", w, "?") +
+                           "); this program reads it but writes only schema_version " +
+                           std::to_string(kStoreSchemaVersion) +
+                           ": finish it with the seasweep that wrote it, or, once every condition is done, "
+                           "convert it with `seasweep merge OLD.h5 -o NEW.h5`");
+    }
+    s.schema_version_ = version;
+    s.spec_ = read_spec(s.file(), path, version);
     s.open_variables();
   } catch (const StoreError& e) {
     throw StoreError(path, "", std::string(e.what()) + "; " + advice);
@@ -840,10 +870,11 @@ void OpenStore::open_variables() {
     var.descriptor = &v;
     const std::size_t n = v.placement == Placement::root ? 1 : spec_.hulls.size();
     for (std::size_t h = 0; h < n; ++h) {
+      const std::string name = stored_name(v, schema_version_);
       const std::string p =
           v.placement == Placement::root
-              ? "/" + v.name
-              : "/" + std::string(names::kHullsGroup) + "/" + group_name(spec_.hulls[h].name) + "/" + v.name;
+              ? "/" + name
+              : "/" + std::string(names::kHullsGroup) + "/" + group_name(spec_.hulls[h].name) + "/" + name;
       h5::Dataset d = h5::open_dataset(file(), p, {path_, p});
       std::vector<hsize_t> expected;
       for (const std::string& dim : full_dims(v)) expected.push_back(dimension_length(spec_, dim, h));

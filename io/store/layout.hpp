@@ -62,6 +62,9 @@ class OpenStore {
   void publish();
 
   const StoreSpec& spec() const { return spec_; }
+  // The store's schema_version: kStoreSchemaVersion for a created one, possibly older when opened
+  // read-only (variables() then map to the old names, stored_name()).
+  std::int64_t schema_version() const { return schema_version_; }
   StoreSpec& mutable_spec() { return spec_; }
   const std::string& path() const { return path_; }
   hid_t file() const { return file_.get(); }
@@ -108,6 +111,7 @@ class OpenStore {
 
   std::string path_;
   StoreSpec spec_;
+  std::int64_t schema_version_ = kStoreSchemaVersion;
   bool overwrite_ = false;
   std::string exists_advice_;
   Temporary temporary_;  // before file_: destroyed after it
@@ -119,7 +123,7 @@ class OpenStore {
 // Creates /hulls/<name>/<table.group>/ in an open store (a per-hull table added after creation).
 void create_hull_table(const OpenStore& store, std::size_t hull_index, const HullTable& table);
 
-// Reads the spec a store was created from (axes, hulls, attributes, tables).
-StoreSpec read_spec(hid_t file, const std::string& path);
+// Reads the spec a store of `schema_version` was created from (axes, hulls, attributes, tables).
+StoreSpec read_spec(hid_t file, const std::string& path, std::int64_t schema_version);
 
 }  // namespace seasweep::io::detail

@@ -265,6 +265,16 @@ MergeResult merge_stores(const std::vector<std::string>& shards, const std::stri
   for (std::size_t id = 0; id < grid.size(); ++id) ++result.conditions_per_shard[owner[id]];
 
   if (mode == MergeMode::virtual_master) {
+    // A master maps each variable to the same path in its shard; an older shard has other paths.
+    for (std::size_t s = 0; s < stores.size(); ++s) {
+      if (stores[s].schema_version() != kStoreSchemaVersion) {
+        throw StoreError(out, "",
+                         shards[s] + " has schema_version " + std::to_string(stores[s].schema_version()) +
+                             ": a virtual master maps only shards of schema_version " +
+                             std::to_string(kStoreSchemaVersion) +
+                             "; merge without --virtual to convert them into a new store");
+      }
+    }
     // Paths relative to the master's directory (HDF5 looks for a relative source file there).
     const std::filesystem::path out_dir = std::filesystem::absolute(out).parent_path();
     std::vector<std::string> relative(stores.size());

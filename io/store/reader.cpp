@@ -85,7 +85,7 @@ StoreSummary StoreReader::summary() const {
   out.path = impl_->store.path();
   out.config_sha256 = s.config_sha256;
   out.seasweep_version = s.seasweep_version;
-  out.schema_version = kStoreSchemaVersion;
+  out.schema_version = impl_->store.schema_version();
   for (const HullInfo& h : s.hulls) out.hulls.push_back(h.name);
   out.headings = s.headings_deg.size();
   out.froude_numbers = s.froude_numbers.size();
@@ -208,7 +208,7 @@ StoredCondition StoreReader::condition(std::size_t condition_id) const {
   for (double x : values("low_encounter_frequency", condition_id))
     out.low_encounter_frequency.push_back(static_cast<std::uint8_t>(x));
   out.motion = to_complex(values("motion", condition_id));
-  if (s.loads) out.load = to_complex(values("load", condition_id));
+  if (s.loads) out.load = to_complex(values("sectional_load", condition_id));
   if (s.pressures) out.pressure = to_complex(values("pressure", condition_id));
   if (s.coefficients) {
     out.added_mass = values("added_mass", condition_id);

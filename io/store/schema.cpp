@@ -178,7 +178,7 @@ std::vector<VariableDescriptor> make_condition_variables() {
                nullptr,
                nullptr,
                [](const ConditionResult& r) { return r.message; }});
-  t.push_back({"load",
+  t.push_back({"sectional_load",
                Placement::hull_group,
                Scope::condition,
                {"wavelength_ratio", "cut", "load_component", "complex"},
@@ -297,6 +297,26 @@ std::vector<VariableDescriptor> make_condition_variables() {
 const std::vector<VariableDescriptor>& condition_variables() {
   static const std::vector<VariableDescriptor> table = make_condition_variables();
   return table;
+}
+
+std::string stored_name(const VariableDescriptor& v, std::int64_t schema_version) {
+  // Renames by the version that made them; a store older than the rename has the old name.
+  struct Rename {
+    std::int64_t since;
+    const char* name;
+    const char* before;
+  };
+  static constexpr Rename kRenames[] = {{2, "sectional_load", "load"}};
+  for (const Rename& r : kRenames)
+    if (v.name == r.name && schema_version < r.since) return r.before;
+  return v.name;
+}
+
+std::vector<std::string> hull_group_axes(const StoreSpec& spec) {
+  std::vector<std::string> axes = {"heading", "froude_number", "wave_steepness", "wavelength_ratio", "dof"};
+  if (spec.coefficients) axes.push_back("dof_j");
+  axes.push_back("complex");
+  return axes;
 }
 
 std::vector<NumericAttribute> hull_attributes(const engine::Hull& hull, const engine::Hydrostatics& hs,

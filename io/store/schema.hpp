@@ -18,7 +18,11 @@
 namespace seasweep::io {
 
 // Bumped whenever a name, a dimension or a meaning changes (additions keep the version).
-inline constexpr std::int64_t kStoreSchemaVersion = 1;
+// 2: `load` renamed `sectional_load`; each hull group holds its own copies of the root axes.
+inline constexpr std::int64_t kStoreSchemaVersion = 2;
+// The oldest schema_version that readers (reader, inspect, export, merge) still accept, one version
+// back; resume and operability write only stores of kStoreSchemaVersion (docs/store-schema.md).
+inline constexpr std::int64_t kOldestReadableSchemaVersion = 1;
 // Chunks stay at or below this size (store.md); a larger per-condition slab is split along its
 // first non-condition dimension, so a condition still never shares a chunk with another.
 inline constexpr std::size_t kMaxChunkBytes = 1u << 20;
@@ -167,6 +171,14 @@ struct VariableDescriptor {
 
 // The per-condition variables, in creation order. `done` is not listed: it is the commit marker.
 const std::vector<VariableDescriptor>& condition_variables();
+
+// The name a variable has in a store of `schema_version` (kOldestReadableSchemaVersion or later):
+// its own name, or the one it had before a rename ("load" for `sectional_load` in version 1).
+std::string stored_name(const VariableDescriptor& v, std::int64_t schema_version);
+
+// The root axes that each hull group repeats as its own coordinates (schema_version 2), so that
+// `xarray.open_dataset(store, group="hulls/<name>")` can select on them.
+std::vector<std::string> hull_group_axes(const StoreSpec& spec);
 
 // The dimensions a descriptor's scope contributes, by placement.
 std::vector<std::string> scope_dims(const VariableDescriptor& v);

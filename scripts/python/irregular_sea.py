@@ -30,6 +30,8 @@ ROTATIONS = ("roll", "pitch", "yaw")
 LOADS = ("V2", "V3", "V4", "V5", "V6")
 SHEARS = ("V2", "V3")
 SPECTRA = ("bretschneider", "jonswap")
+# The hull group's sectional loads: `sectional_load`, or `load` in stores of schema_version 1.
+LOAD_VARIABLES = ("sectional_load", "load")
 STEPS_PER_PEAK = 400        # integration step omega_p / 400: about 28 steps per JONSWAP sigma
 OUTSIDE_WARNING = 0.01      # warn when more than 1 % of the wave (or spreading) energy is not covered
 # The store's `status` (docs/store-schema.md): only a positive status holds data. -4 keeps the
@@ -84,10 +86,12 @@ class Hull:
         self.status = root["status"].sel(hull=name)
         self.message = root["message"].sel(hull=name)
         self.load = self.cut_x = None
-        if "load" in group.variables:
+        name = next((v for v in LOAD_VARIABLES if v in group.variables), None)
+        if name is not None:
+            # A schema_version 1 group has no coordinates of its own: take the root's.
             coords = {d: root[d].values for d in ("heading", "froude_number", "wave_steepness",
                                                   "wavelength_ratio", "complex")}
-            load = group["load"].load().assign_coords(coords)
+            load = group[name].load().assign_coords(coords)
             self.load = load.sel(complex="re") + 1j * load.sel(complex="im")
             self.cut_x = group["cut_x"].values
 
@@ -158,7 +162,7 @@ def transfer_function(hull, response):
         raise InputError(f"unknown response '{response}' (motions: {' '.join(MOTIONS)}; loads: "
                          f"{' '.join(LOADS)}, optionally @X for the cut nearest cut_x = X m)")
     if hull.load is None:
-        raise InputError(f"{hull.store.path}: hull '{hull.name}' has no sectional loads (no 'load' in group "
+        raise InputError(f"{hull.store.path}: hull '{hull.name}' has no sectional loads (no 'sectional_load' in group "
                          f"hulls/{group_name(hull.name)}); run the sweep with [outputs] loads = true")
     if hull.beam is None:
         raise InputError(f"{hull.store.path}: hull '{hull.name}' has no 'beam' attribute")

@@ -28,7 +28,7 @@ def plot(path, out, hull=None, headings=None, froudes=None, steepnesses=None, ra
     store = Store(path)
     h = store.hull(hull or store.hulls[0])
     if h.load is None:
-        raise InputError(f"{path}: hull '{h.name}' has no sectional loads (no 'load' variable in group "
+        raise InputError(f"{path}: hull '{h.name}' has no sectional loads (no 'sectional_load' variable in group "
                          f"hulls/{group_name(h.name)}); run the sweep with [outputs] loads = true")
     if ratios is None:
         ratios = [h.ratio[int(np.argmin(np.abs(h.ratio - 1.0)))]]

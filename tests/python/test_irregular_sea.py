@@ -65,7 +65,7 @@ def write_store(path, omega, headings=(180.0,), froudes=(0.0,), heave=None, pitc
         attrs={"gravity": G, "water_density": RHO})
     root.to_netcdf(path, engine="h5netcdf")
     group = xr.Dataset(
-        {"load": (("heading", "froude_number", "wave_steepness", "wavelength_ratio", "cut", "load_component",
+        {"sectional_load": (("heading", "froude_number", "wave_steepness", "wavelength_ratio", "cut", "load_component",
                    "complex"), load),
          "cut_x": (("cut",), np.array([-25.0, 0.0, 25.0]))},
         coords={"load_component": ["V2", "V3", "V4", "V5", "V6"]},

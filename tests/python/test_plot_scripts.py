@@ -167,7 +167,7 @@ class PlotScripts(unittest.TestCase):
                 for hd in headings:
                     for r in ratios:
                         with self.subTest(component=comp, heading=hd, ratio=r):
-                            v = g["load"][axis_index(f, "heading", hd), 0, 0, axis_index(f, "wavelength_ratio", r), :,
+                            v = g["sectional_load"][axis_index(f, "heading", hd), 0, 0, axis_index(f, "wavelength_ratio", r), :,
                                           axis_index(g, "load_component", comp), :]
                             expected = np.abs(v[:, 0] + 1j * v[:, 1])
                             lx, ly = lines[f"lambda/Lpp {r:g}, heading {hd:g}, Fn 0"]

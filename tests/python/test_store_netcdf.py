@@ -117,7 +117,7 @@ class StoreOpensAsNetcdf(unittest.TestCase):
             for h, group in enumerate(GROUPS):
                 with self.subTest(engine=engine, group=group):
                     with xr.open_dataset(self.whole, engine=engine, group=f"hulls/{group}") as g:
-                        self.assertEqual(g["load"].dims, ("heading", "froude_number", "wave_steepness",
+                        self.assertEqual(g["sectional_load"].dims, ("heading", "froude_number", "wave_steepness",
                                                           "wavelength_ratio", "cut", "load_component", "complex"))
                         self.assertEqual(g["pressure"].dims, ("heading", "froude_number", "wave_steepness",
                                                               "wavelength_ratio", "pressure_point", "complex"))
@@ -127,7 +127,7 @@ class StoreOpensAsNetcdf(unittest.TestCase):
                         self.assertEqual(g.attrs["hull_name"], HULLS[h])
                         self.assertEqual(g.attrs["Lpp"], 100.0 + 10 * h)
                         self.assertEqual(g.attrs["input_sha256"], "bc"[h] * 64)
-                        load = g["load"].values
+                        load = g["sectional_load"].values
                         pressure = g["pressure"].values
                         for hd in range(3):
                             for fn in range(2):
@@ -135,6 +135,23 @@ class StoreOpensAsNetcdf(unittest.TestCase):
                                     cid = condition_id(h, hd, fn, st)
                                     np.testing.assert_array_equal(load[hd, fn, st], expected_slab(2, cid, (4, 3, 5, 2)))
                                     np.testing.assert_array_equal(pressure[hd, fn, st], expected_slab(3, cid, (4, 4, 2)))
+
+    def test_hull_groups_have_the_root_axes_as_coordinates_to_select_on(self):
+        for engine in ENGINES:
+            for h, group in enumerate(GROUPS):
+                with self.subTest(engine=engine, group=group):
+                    with xr.open_dataset(self.whole, engine=engine, group=f"hulls/{group}") as g:
+                        np.testing.assert_array_equal(g["heading"].values, HEADINGS)
+                        np.testing.assert_array_equal(g["froude_number"].values, FROUDE)
+                        np.testing.assert_array_equal(g["wave_steepness"].values, STEEPNESS)
+                        np.testing.assert_array_equal(g["wavelength_ratio"].values, WAVELENGTHS)
+                        self.assertEqual(list(g["complex"].values), ["re", "im"])
+                        self.assertEqual(g["heading"].attrs["units"], "degree")
+                        v = g["sectional_load"].sel(heading=90, froude_number=0.2, wave_steepness=100,
+                                                    wavelength_ratio=1.5, load_component="V5", complex="im")
+                        cid = condition_id(h, 2, 1, 1)
+                        self.assertEqual(v.dims, ("cut",))
+                        np.testing.assert_array_equal(v.values, expected_slab(2, cid, (4, 3, 5, 2))[2, :, 3, 1])
 
     def test_a_partial_store_reads_nan_and_done_zero_where_not_committed(self):
         for engine in ENGINES:
@@ -156,7 +173,13 @@ class StoreOpensAsNetcdf(unittest.TestCase):
                      "string hull(hull)", "ubyte done(hull, heading, froude_number, wave_steepness)",
                      "string message(hull, heading, froude_number, wave_steepness)",
                      "group: wigley_I", "group: box_barge",
-                     "double load(heading, froude_number, wave_steepness, wavelength_ratio, cut, load_component, complex)",
+                     "double sectional_load(heading, froude_number, wave_steepness, wavelength_ratio, cut, load_component, "
+                     "complex)",
+                     "double heading(heading)", ":schema_version = 2LL"]:
+            self.assertIn(text, out)
+        # Every hull group repeats the axes: two groups, the root, each with its own coordinate.
+        self.assertEqual(out.count("double wavelength_ratio(wavelength_ratio)"), 3)
+        for text in [
                      ":Conventions = \"CF-1.8\""]:
             self.assertIn(text, out)
 
@@ -169,9 +192,9 @@ class StoreOpensAsNetcdf(unittest.TestCase):
             self.assertEqual([d.label or d[0].name for d in motion.dims][0], "/hull")
             self.assertTrue(h5py.h5ds.is_scale(f["heading"].id))
             self.assertTrue(h5py.h5ds.is_scale(f["hulls/box_barge/pressure_point"].id))
-            load = f["hulls/wigley_I/load"]
+            load = f["hulls/wigley_I/sectional_load"]
             self.assertEqual(load.chunks, (1, 1, 1, 4, 3, 5, 2))
-            self.assertEqual(load.dims[0][0].name, "/heading")  # a root scale, attached from the group
+            self.assertEqual(load.dims[0][0].name, "/hulls/wigley_I/heading")  # the group's own copy of the axis
             self.assertEqual(load.dims[4][0].name, "/hulls/wigley_I/cut")
             self.assertEqual(f["done"].fillvalue, 0)
             np.testing.assert_array_equal(motion[1, 2, 1, 1], expected_slab(1, 23, (4, 6, 2)))
@@ -192,7 +215,7 @@ class StoreOpensAsNetcdf(unittest.TestCase):
                         np.testing.assert_array_equal(m[name].values, w[name].values)
                 with xr.open_dataset(master, engine=engine, group="hulls/box_barge") as m, \
                         xr.open_dataset(self.whole, engine=engine, group="hulls/box_barge") as w:
-                    np.testing.assert_array_equal(m["load"].values, w["load"].values)
+                    np.testing.assert_array_equal(m["sectional_load"].values, w["sectional_load"].values)
         with h5py.File(master, "r") as f:
             self.assertTrue(f["motion"].is_virtual)
         subprocess.run(["ncdump", "-h", master], check=True, capture_output=True)

@@ -138,7 +138,7 @@ class LoadsThroughTheStore(unittest.TestCase):
             st.run(["run", os.path.join(st.SOURCE, "configs", "decks", "box-barge.dck"), "--out", store, "--no-tables", "-q"])
             with h5py.File(store, "r") as f:
                 self.assertTrue((f["done"][()] == 1).all())
-                load, pressure = f["hulls/box-barge/load"][()], f["hulls/box-barge/pressure"][()]
+                load, pressure = f["hulls/box-barge/sectional_load"][()], f["hulls/box-barge/pressure"][()]
                 self.assertEqual(load.shape[4:], (19, 5, 2))
                 self.assertTrue(np.isfinite(load).all() and np.isfinite(pressure).all())
                 self.assertEqual(pressure.shape[4], f["hulls/box-barge/pressure_point_x"].shape[0])

@@ -187,7 +187,7 @@ TEST(Corruption, AFlippedByteInAnyKindOfChunkIsAStoreErrorNamingTheVariableAndTh
       {"/roll_converged", {0, 1, 1, 1}, "roll_converged"},              // u8
       {"/roll_iterations", {0, 1, 1, 1}, "roll_iterations"},            // i32
       {"/done", {0, 1, 1, 1}, "done"},                                  // the commit marker
-      {"/hulls/wigley_I/load", {1, 1, 1, 0, 0, 0, 0}, "load"},          // a hull-group variable
+      {"/hulls/wigley_I/sectional_load", {1, 1, 1, 0, 0, 0, 0}, "sectional_load"},  // a hull-group variable
   };
   for (const Case& c : cases) {
     const std::string path = dir.file("flipped.h5");
