@@ -18,6 +18,7 @@ void add_export_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_operability_command(CLI::App& app);
 void add_table_command(CLI::App& app);
+void add_sections_command(CLI::App& app);
 
 struct SweepCliOptions;
 // The options `sweep` and `run` share: threads, resume, force, overwrite, shard, verbosity.

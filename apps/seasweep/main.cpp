@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   apps::add_section_command(app);
   apps::add_run_command(app);
   apps::add_sweep_command(app);
+  apps::add_sections_command(app);
   apps::add_inspect_command(app);
   apps::add_merge_command(app);
   apps::add_bench_command(app);

@@ -68,6 +68,9 @@ void add_sweep_options(CLI::App* cmd, SweepCliOptions& o) {
   cmd->add_flag("--overwrite", o.overwrite, "Replace an existing store instead of refusing to");
   cmd->add_option("--shard", o.shard, "Compute shard K of N (1-based), condition ids with id % N == K-1; default from "
                                       "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT when set");
+  cmd->add_option("--sections-cache", o.sections_cache,
+                  "Read each hull's section table from DIR (written by `seasweep sections CONFIG --cache DIR`) "
+                  "instead of solving it: shards then share one table per hull");
   cmd->add_flag_callback("-q,--quiet", [&o] { o.verbosity = Verbosity::quiet; }, "No progress or summary");
   cmd->add_flag_callback("-v,--verbose", [&o] { o.verbosity = Verbosity::verbose; }, "Timing details in the summary");
 }
@@ -88,6 +91,8 @@ void add_sweep_command(CLI::App& app) {
       "  seasweep sweep configs/sweeps/01-quickstart.toml --threads 2\n"
       "  seasweep sweep configs/sweeps/01-quickstart.toml --resume        # after Ctrl-C or a crash\n"
       "  seasweep sweep big.toml --shard 2/3 --out big.shard-2.h5           # one of three shards\n"
+      "  seasweep sections big.toml --cache tables && \\\n"
+      "    seasweep sweep big.toml --shard 2/3 --sections-cache tables      # shards sharing the section tables\n"
       "  seasweep sweep big.toml --dry-run                                  # its size and time, computing nothing");
   cmd->callback([config_path, opts, dry] {
     const io::SweepConfig config = io::read_sweep_config(*config_path);
@@ -100,7 +105,8 @@ void add_sweep_command(CLI::App& app) {
       return;
     }
     opts->rerun = "seasweep sweep " + *config_path + (opts->out.empty() ? "" : " --out " + opts->out) +
-                  (opts->shard.empty() ? "" : " --shard " + opts->shard);
+                  (opts->shard.empty() ? "" : " --shard " + opts->shard) +
+                  (opts->sections_cache.empty() ? "" : " --sections-cache " + opts->sections_cache);
     const int code = execute_sweep(config, *opts, true, nullptr);
     if (code != kExitOk) throw CLI::RuntimeError(code);
   });

@@ -52,6 +52,7 @@ int execute_sweep(const io::SweepConfig& config, const SweepCliOptions& o, bool 
   request.overwrite = o.overwrite;
   request.shard = o.shard.empty() ? io::shard_from_slurm_environment() : std::optional<io::Shard>(io::parse_shard(o.shard));
   request.threads = o.threads;
+  request.sections_cache = o.sections_cache;
   request.stop = &g_stop;
   request.observer = observer;
   Progress progress(config.name, o.verbosity);

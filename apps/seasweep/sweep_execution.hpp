@@ -15,6 +15,7 @@ struct SweepCliOptions {
   bool force = false;
   bool overwrite = false;
   std::string shard;  // "K/N"; empty: SLURM_ARRAY_TASK_* if set, else the whole matrix
+  std::string sections_cache;  // folder of `seasweep sections` caches; empty: build every section table
   Verbosity verbosity = Verbosity::normal;
   // How to rerun, for the interrupt message ("seasweep sweep CONFIG").
   std::string rerun;

@@ -116,6 +116,12 @@ SweepSummary run_sweep(const SweepPlan& plan, ResultSink& sink, const SweepContr
       try {
         const ShipModel& ship = *plan.hulls[w.hull];
         const SectionTableBuilder builder = section_table_builder(ship, plan.section_options);
+        if (w.hull < plan.section_cells.size() && plan.section_cells[w.hull]) {
+          out.prepared = std::make_shared<const PreparedHull>(
+              make_prepared_hull(ship, builder.assemble(*plan.section_cells[w.hull]), plan.section_options));
+          section_time.add(seconds_since(t0));
+          return out;
+        }
         const std::size_t nf = builder.frequency_count();
         std::vector<SectionCell> cells(builder.section_count() * nf);
         // A stop cancels the table's remaining cells (each a few ms, validation-section.md), so a

@@ -6,10 +6,12 @@
 #include <chrono>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "engine/section/close_fit.hpp"
+#include "engine/section/section_table.hpp"
 #include "engine/ship_model.hpp"
 #include "engine/condition/solve_condition.hpp"
 #include "engine/sweep/condition_grid.hpp"
@@ -25,6 +27,9 @@ struct SweepPlan {
   std::vector<std::size_t> conditions;
   CloseFitOptions section_options;
   SolveOptions solve_options;
+  // Per hull (index as `hulls`), the cells of its section table solved beforehand (a shared cache,
+  // solve_section_cells()); null or absent: the graph solves them. Assembled exactly as the graph's own.
+  std::vector<std::shared_ptr<const std::vector<SectionCell>>> section_cells;
   ConditionGrid grid() const {
     return {hulls.size(), matrix.headings_deg.size(), matrix.froude_numbers.size(), matrix.wave_steepness.size()};
   }

@@ -8,6 +8,8 @@
 #include "engine/strip/strip_model.hpp"
 #include "io/errors.hpp"
 #include "io/store/writer.hpp"
+#include "engine/condition/prepared_hull.hpp"
+#include "io/sweep/section_cache.hpp"
 #include "io/sweep/sweep_estimate.hpp"
 
 namespace seasweep::io {
@@ -108,6 +110,19 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
   SweepOutcome outcome;
   outcome.store = request.store;
 
+  // Every hull's shared section table, read before the store is touched, so that a missing or
+  // mismatched cache stops the sweep with its message and changes nothing.
+  std::vector<std::shared_ptr<const std::vector<engine::SectionCell>>> section_cells;
+  if (!request.sections_cache.empty()) {
+    for (std::size_t h = 0; h < ships.size(); ++h) {
+      const engine::SectionTableBuilder builder = engine::section_table_builder(ships[h], config.section_options);
+      section_cells.push_back(std::make_shared<const std::vector<engine::SectionCell>>(read_section_cache(
+          section_cache_path(request.sections_cache, config.hulls[h].name), config.hulls[h].name,
+          section_cache_key(ships[h], config.hulls[h].file_sha256, config.section_options),
+          builder.section_count() * builder.frequency_count())));
+    }
+  }
+
   std::optional<StoreWriter> writer;
   std::optional<Shard> shard = request.shard;
   if (request.store.empty()) {
@@ -179,6 +194,7 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
   plan.matrix = config.matrix;
   plan.section_options = config.section_options;
   plan.solve_options = config.solve_options;
+  plan.section_cells = section_cells;
   plan.solve_options.loads = config.outputs.loads;
   plan.solve_options.pressures = config.outputs.pressures;
   plan.solve_options.coefficients = config.outputs.coefficients;

@@ -32,6 +32,8 @@ struct SweepRequest {
   bool force = false;      // resume despite a changed config or hull file
   bool overwrite = false;  // replace an existing store instead of refusing
   std::optional<Shard> shard;
+  // Folder of section caches (section_cache.hpp): every hull's table is read from it, not solved.
+  std::string sections_cache;
   int threads = 0;
   const std::atomic<bool>* stop = nullptr;
   std::function<void(std::size_t, std::size_t)> progress;
