@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "apps/seasweep/commands.hpp"
+#include "engine/errors.hpp"
 #include "engine/sweep/section_cells.hpp"
 #include "io/config/sweep_config.hpp"
 #include "io/errors.hpp"
@@ -40,20 +41,26 @@ void add_sections_command(CLI::App& app) {
       const io::SweepHull& hull = config.hulls[h];
       const std::string path = io::section_cache_path(o->cache, hull.name);
       const std::string key = io::section_cache_key(ships[h], hull.file_sha256, config.section_options);
-      const engine::SectionTableBuilder builder = engine::section_table_builder(ships[h], config.section_options);
-      const std::size_t count = builder.section_count() * builder.frequency_count();
       try {
-        (void)io::read_section_cache(path, hull.name, key, count);
-        std::printf("%s: %s is up to date\n", hull.name.c_str(), path.c_str());
-        continue;
-      } catch (const io::ConfigError&) {  // missing, stale or damaged: rebuilt below
+        const engine::SectionTableBuilder builder = engine::section_table_builder(ships[h], config.section_options);
+        const std::size_t count = builder.section_count() * builder.frequency_count();
+        try {
+          (void)io::read_section_cache(path, hull.name, key, count);
+          std::printf("%s: %s is up to date\n", hull.name.c_str(), path.c_str());
+          continue;
+        } catch (const io::ConfigError&) {  // missing, stale or damaged: rebuilt below
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        const std::vector<engine::SectionCell> cells = engine::solve_section_cells(ships[h], config.section_options, o->threads);
+        io::write_section_cache(path, hull.name, key, cells);
+        std::printf("%s: %zu cells (%zu sections x %zu frequencies) in %.1f s -> %s\n", hull.name.c_str(), cells.size(),
+                    builder.section_count(), builder.frequency_count(),
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), path.c_str());
+      } catch (const engine::ModelError& e) {
+        // As in a sweep without the cache, where its conditions fail with this message.
+        std::printf("%s: no section table (%s): a sweep records its conditions as invalid input\n", hull.name.c_str(),
+                    e.what());
       }
-      const auto t0 = std::chrono::steady_clock::now();
-      const std::vector<engine::SectionCell> cells = engine::solve_section_cells(ships[h], config.section_options, o->threads);
-      io::write_section_cache(path, hull.name, key, cells);
-      std::printf("%s: %zu cells (%zu sections x %zu frequencies) in %.1f s -> %s\n", hull.name.c_str(), cells.size(),
-                  builder.section_count(), builder.frequency_count(),
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), path.c_str());
     }
   });
 }

@@ -9,6 +9,7 @@
 #include "io/errors.hpp"
 #include "io/store/writer.hpp"
 #include "engine/condition/prepared_hull.hpp"
+#include "engine/errors.hpp"
 #include "io/sweep/section_cache.hpp"
 #include "io/sweep/sweep_estimate.hpp"
 
@@ -114,12 +115,18 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
   // mismatched cache stops the sweep with its message and changes nothing.
   std::vector<std::shared_ptr<const std::vector<engine::SectionCell>>> section_cells;
   if (!request.sections_cache.empty()) {
+    section_cells.resize(ships.size());
     for (std::size_t h = 0; h < ships.size(); ++h) {
-      const engine::SectionTableBuilder builder = engine::section_table_builder(ships[h], config.section_options);
-      section_cells.push_back(std::make_shared<const std::vector<engine::SectionCell>>(read_section_cache(
+      std::optional<engine::SectionTableBuilder> builder;
+      try {
+        builder.emplace(engine::section_table_builder(ships[h], config.section_options));
+      } catch (const engine::ModelError&) {
+        continue;  // no table to share: the graph records the hull's conditions as invalid input
+      }
+      section_cells[h] = (std::make_shared<const std::vector<engine::SectionCell>>(read_section_cache(
           section_cache_path(request.sections_cache, config.hulls[h].name), config.hulls[h].name,
           section_cache_key(ships[h], config.hulls[h].file_sha256, config.section_options),
-          builder.section_count() * builder.frequency_count())));
+          builder->section_count() * builder->frequency_count()));
     }
   }
 

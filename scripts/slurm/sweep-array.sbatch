@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# One shard of a SeaSweep sweep as a Slurm job-array task, or (with SEASWEEP_MERGE=N) the merge of
-# the N shards. scripts/slurm/submit submits both, with absolute paths; by hand:
-#   sbatch --array=1-3 --signal=B:USR1@300 scripts/slurm/sweep-array.sbatch /abs/CONFIG /abs/OUTDIR
+# One shard of a SeaSweep sweep as a Slurm job-array task, or (with SEASWEEP_SECTIONS=1) the job that
+# solves every hull's section table once into OUTDIR/sections/, or (with SEASWEEP_MERGE=N) the merge
+# of the N shards. scripts/slurm/submit submits all three, with absolute paths; by hand:
+#   sbatch --export=ALL,SEASWEEP_SECTIONS=1 scripts/slurm/sweep-array.sbatch /abs/CONFIG /abs/OUTDIR
+#   sbatch --array=1-3 --signal=B:USR1@300 --dependency=afterany:<sections job id> \
+#          --export=ALL,SEASWEEP_SECTIONS_CACHE=/abs/OUTDIR/sections scripts/slurm/sweep-array.sbatch /abs/CONFIG /abs/OUTDIR
 #   sbatch --dependency=afterany:<array job id> --export=ALL,SEASWEEP_MERGE=3,SEASWEEP_ARRAY_JOB=<array job id> \
 #          scripts/slurm/sweep-array.sbatch /abs/CONFIG /abs/OUTDIR
 # The merge lists every shard's failed conditions and merges when every condition is done in one
@@ -20,6 +23,10 @@ config="${1:?usage: sweep-array.sbatch CONFIG OUTDIR}"
 outdir="${2:?usage: sweep-array.sbatch CONFIG OUTDIR}"
 seasweep="${SEASWEEP_BIN:-seasweep}"
 mkdir -p "$outdir"
+
+if [ -n "${SEASWEEP_SECTIONS:-}" ]; then
+  exec "$seasweep" sections "$config" --cache "$outdir/sections" --threads "${SLURM_CPUS_PER_TASK:-1}"
+fi
 
 if [ -n "${SEASWEEP_MERGE:-}" ]; then
   n="$SEASWEEP_MERGE"
@@ -40,7 +47,8 @@ if [ -n "${SEASWEEP_MERGE:-}" ]; then
     if [ -f "$f" ]; then shards+=("$f"); else missing+=("shard-$k-of-$n.h5"); fi
   done
   if [ ${#missing[@]} -gt 0 ]; then
-    echo "merge: no store for ${missing[*]} in $outdir: the task did not start or was cancelled." >&2
+    echo "merge: no store for ${missing[*]} in $outdir: the task did not start or was cancelled (see its log," >&2
+    echo "and sections.log for the section tables it reads)." >&2
     echo "Resubmit with the same scripts/slurm/submit command: finished shards have nothing left to compute." >&2
     exit 1
   fi
@@ -80,9 +88,12 @@ requeue() {
   exit 0
 }
 trap requeue USR1
+# The shared section tables of the first job, when submit made one (otherwise every shard solves them).
+cache=()
+[ -n "${SEASWEEP_SECTIONS_CACHE:-}" ] && cache=(--sections-cache "$SEASWEEP_SECTIONS_CACHE")
 # In the background so that the shell can take USR1 while the sweep runs; -v logs the time spent on
-# the section tables, which every shard computes for itself.
-"$seasweep" sweep "$config" --out "$store" --resume --shard "$k/$n" --threads "${SLURM_CPUS_PER_TASK:-1}" -v &
+# the section tables.
+"$seasweep" sweep "$config" --out "$store" --resume --shard "$k/$n" --threads "${SLURM_CPUS_PER_TASK:-1}" "${cache[@]}" -v &
 child=$!
 status=0
 wait "$child" || status=$?

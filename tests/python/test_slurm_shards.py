@@ -1,8 +1,9 @@
 """A sweep as a Slurm job array of shards plus a dependent merge job, submitted with
 scripts/slurm/submit on a single-node cluster started on localhost for the test (issues #7, #15):
-relative paths from another working directory, shards with failed conditions (exit 1) merged with
-their failures listed, and a task requeued before its time limit that resumes its shard. The merged
-store equals a single-process run. If Slurm cannot start here, the test fails with the reason: it
+relative paths from another working directory, the section tables solved once by a first job and
+read by every shard, shards with failed conditions (exit 1) merged with their failures listed, and a
+task requeued before its time limit that resumes its shard. The merged store equals a single-process
+run. If Slurm cannot start here, the test fails with the reason: it
 never skips."""
 import os
 import re
@@ -102,6 +103,10 @@ class SlurmShards(unittest.TestCase):
         self.assertEqual(sorted(n for n in os.listdir(out) if n.startswith("shard-")),
                          [f"shard-{k}-of-3.{ext}" for k in (1, 2, 3) for ext in ("h5", "log")])
         self.assertFalse(os.path.exists(os.path.join(out, "slurm-out")))
+        # One shared table per hull, written by the first job and read by every shard.
+        self.assertEqual(sorted(os.listdir(os.path.join(out, "sections"))),
+                         ["wigley-1.sections", "wigley-heavy.sections"], logs)
+        self.assertIn("wigley-1: ", open(os.path.join(out, "sections.log")).read())
         with open(os.path.join(out, "merge.log")) as f:
             merge_log = f.read()
         # 3 headings x 2 Fn x 2 steepnesses per hull: the heavy hull's 12 conditions, across the shards.
@@ -121,7 +126,9 @@ class SlurmShards(unittest.TestCase):
         st.run(["sweep", config, "--out", single, "--threads", "2", "-q"])
 
         out = os.path.join(folder, "out")
-        p = subprocess.run([SUBMIT, config, "2", out], capture_output=True, text=True, env=self.env)
+        # Each shard solves its own tables here: they are what keeps the task running until the signal.
+        p = subprocess.run([SUBMIT, "--no-share-sections", config, "2", out], capture_output=True, text=True,
+                           env=self.env)
         self.assertEqual(p.returncode, 0, p.stderr)
         array_job, merge_job = p.stdout.split()
         task = array_job + "_1"
