@@ -91,8 +91,8 @@ void add_sweep_command(CLI::App& app) {
       "  seasweep sweep configs/sweeps/01-quickstart.toml --threads 2\n"
       "  seasweep sweep configs/sweeps/01-quickstart.toml --resume        # after Ctrl-C or a crash\n"
       "  seasweep sweep big.toml --shard 2/3 --out big.shard-2.h5           # one of three shards\n"
-      "  seasweep sections big.toml --cache tables && \\\n"
-      "    seasweep sweep big.toml --shard 2/3 --sections-cache tables      # shards sharing the section tables\n"
+      "  seasweep sections big.toml --cache tables                          # each hull's section table, once\n"
+      "  seasweep sweep big.toml --shard 2/3 --sections-cache tables --out big.shared-2.h5   # a shard reading them\n"
       "  seasweep sweep big.toml --dry-run                                  # its size and time, computing nothing");
   cmd->callback([config_path, opts, dry] {
     const io::SweepConfig config = io::read_sweep_config(*config_path);

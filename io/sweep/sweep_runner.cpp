@@ -123,7 +123,7 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
       } catch (const engine::ModelError&) {
         continue;  // no table to share: the graph records the hull's conditions as invalid input
       }
-      section_cells[h] = (std::make_shared<const std::vector<engine::SectionCell>>(read_section_cache(
+      section_cells[h] = std::make_shared<const std::vector<engine::SectionCell>>(read_section_cache(
           section_cache_path(request.sections_cache, config.hulls[h].name), config.hulls[h].name,
           section_cache_key(ships[h], config.hulls[h].file_sha256, config.section_options),
           builder->section_count() * builder->frequency_count()));

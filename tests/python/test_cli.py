@@ -11,13 +11,13 @@ import unittest
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import seasweep_testing as st  # noqa: E402
 
-SUBCOMMANDS = ["run", "sweep", "inspect", "section", "hydrostatics", "convert", "merge", "bench", "export", "plot", "plot body-plan", "operability"]
+SUBCOMMANDS = ["run", "sweep", "sections", "inspect", "section", "hydrostatics", "convert", "merge", "bench", "export", "plot", "plot body-plan", "operability"]
 HYDROSTATICS_KEYS = {"volume", "displacement_mass", "lcb", "kb", "waterplane_area", "lcf", "bm_t", "bm_l", "gm_t", "gm_l",
                      "c33", "c35", "c55", "c44", "mass", "lcg", "zg", "origin_from_fp"}
 
 
 # Dependencies first: `sweep` makes the quickstart store that `inspect` and `export` read.
-RUN_ORDER = ["section", "hydrostatics", "convert", "plot", "plot body-plan", "run", "sweep", "inspect", "export", "operability", "merge",
+RUN_ORDER = ["section", "hydrostatics", "convert", "plot", "plot body-plan", "run", "sections", "sweep", "inspect", "export", "operability", "merge",
              "bench"]
 HOSTILE_NAMES = ['say "hi"', "back\\slash", "caf\u00e9 \u8239 \u00fc\u00df", "tab\there", "new\nline", "bell\u0007", "\u00e9\t\"\\"]
 HOSTILE_PATH = "q\"uote b\\ack t\tab n\nl \u00e9\u8239"
