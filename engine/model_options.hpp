@@ -25,6 +25,16 @@ enum class RadiiOfGyrationAxis {
   origin,             // I44 = M kxx^2, I55 = M kyy^2: the radii are about the axes through the origin
 };
 
+// The surge equation (docs/theory/surge.md).
+enum class SurgeModel {
+  // The manual's eq. 8: A13, B13, A15, B15 and the diffraction surge force from the strip pressures
+  // of heave, pitch and diffraction integrated with the longitudinal normal n1; A11 Soding's, B11 = 0.
+  // The default.
+  strip_pressure,
+  // Soding's A11, B11 = 0, no hydrodynamic coupling and the Froude-Krylov force alone.
+  soding_uncoupled,
+};
+
 struct ModelOptions {
   // The pitch moment of the Froude-Krylov surge pressure (the z n1 part of n5 = z n1 - x n3),
   // i k_x rho g int z e^{kz} cos(k_y y) dV. Default false: STF70 eq. 19 has F5 from the heave
@@ -45,6 +55,9 @@ struct ModelOptions {
   StripEnds strip_ends = StripEnds::midpoints;
   // Default stf (STF70 eqs. 73-75); none is the loads-only alternative of docs/theory/sea-loads.md §5.
   DiffractionSpeedTerms diffraction_speed_terms = DiffractionSpeedTerms::stf;
+  // Default strip_pressure: the manual's surge equation (its eq. 8) carries A13, B13, A15, B15; the
+  // manual gives no expressions, so they are the strip pressures integrated with n1 (docs/theory/surge.md).
+  SurgeModel surge = SurgeModel::strip_pressure;
   friend bool operator==(const ModelOptions&, const ModelOptions&) = default;
 };
 

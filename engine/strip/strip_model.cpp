@@ -58,6 +58,7 @@ StripModel make_strip_model(const ShipModel& ship) {
     m.transom_strip = static_cast<std::size_t>(ixast - 1);
     m.transom_x = m.spans[*m.transom_strip].x_end;
   }
+  if (ship.model.surge == SurgeModel::strip_pressure) m.surge_surface = surge_surface(hull, origin, m.transom_strip.has_value());
   return m;
 }
 

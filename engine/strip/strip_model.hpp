@@ -9,6 +9,7 @@
 #include "engine/ship_model.hpp"
 #include "engine/strip/radiation_coefficients.hpp"
 #include "engine/strip/strip_integrals.hpp"
+#include "engine/strip/surge_coefficients.hpp"
 
 namespace seasweep::engine {
 
@@ -22,6 +23,7 @@ struct StripModel {
   Matrix6d mass_matrix = Matrix6d::Zero();  // strip-theory-stf.md §6, about the origin
   Matrix6d restoring = Matrix6d::Zero();    // §5; the V (zB - zG) term of C55 per options
   double surge_added_mass = 0.0;            // §7, Soding's formula
+  SurgeSurface surge_surface;  // the n1 quadrature of the coupled surge (options.surge = strip_pressure)
   // IEND = 1: the strip of section IXAST carries the transom end terms at its aft end x_A.
   std::optional<std::size_t> transom_strip;
   double transom_x = 0.0;

@@ -111,6 +111,12 @@ std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const
     st.radiation(0, 0) = omega * omega * model.surge_added_mass;  // A11 (strip-theory-stf.md §7), B11 = 0
     st.excitation = wave_excitation({wave_sections, wave, model.density, g, speed, model.transom_strip, model.transom_x,
                                      model.options.surge_pressure_pitch_moment});
+    if (model.options.surge == SurgeModel::strip_pressure) {  // the manual's eq. 8 (docs/theory/surge.md)
+      const SurgeCoupling c = surge_coupling(model.surge_surface, table, st.sections, wave, model.density, speed);
+      st.radiation(0, 2) = c.heave;
+      st.radiation(0, 4) = c.pitch;
+      st.excitation.diffraction(0) = c.diffraction;
+    }
     // (-omega^2 M - T + C) eta = F (strip-theory-stf.md §2).
     st.equations = (-omega * omega * model.mass_matrix).cast<cd>() - st.radiation + model.restoring.cast<cd>();
   }

@@ -8,6 +8,11 @@ void ModelOverrides::apply_to(engine::ModelOptions& o) const {
   if (radii_of_gyration_axis) o.radii_of_gyration_axis = *radii_of_gyration_axis;
   if (strip_ends) o.strip_ends = *strip_ends;
   if (diffraction_speed_terms) o.diffraction_speed_terms = *diffraction_speed_terms;
+  if (surge) o.surge = *surge;
+}
+
+const char* surge_model_name(engine::SurgeModel model) {
+  return model == engine::SurgeModel::soding_uncoupled ? "soding_uncoupled" : "strip_pressure";
 }
 
 const char* strip_ends_name(engine::StripEnds ends) {
@@ -43,6 +48,11 @@ ModelOverrides read_model_table(TomlTable& root) {
     else if (*terms == "none") m.diffraction_speed_terms = engine::DiffractionSpeedTerms::none;
     else t->problem("diffraction_speed_terms", "found '" + *terms + "'; expected \"stf\" or \"none\"");
   }
+  if (auto surge = t->string("surge", false)) {
+    if (*surge == "strip_pressure") m.surge = engine::SurgeModel::strip_pressure;
+    else if (*surge == "soding_uncoupled") m.surge = engine::SurgeModel::soding_uncoupled;
+    else t->problem("surge", "found '" + *surge + "'; expected \"strip_pressure\" or \"soding_uncoupled\"");
+  }
   t->reject_unknown_keys();
   return m;
 }
@@ -54,6 +64,7 @@ std::string write_model_table(const engine::ModelOptions& o) {
   s += std::string("radii_of_gyration_axis = \"") + radii_axis_name(o.radii_of_gyration_axis) + "\"\n";
   s += std::string("strip_ends = \"") + strip_ends_name(o.strip_ends) + "\"\n";
   s += std::string("diffraction_speed_terms = \"") + diffraction_speed_terms_name(o.diffraction_speed_terms) + "\"\n";
+  s += std::string("surge = \"") + surge_model_name(o.surge) + "\"\n";
   return s;
 }
 

@@ -16,6 +16,7 @@ struct ModelOverrides {
   std::optional<engine::RadiiOfGyrationAxis> radii_of_gyration_axis;
   std::optional<engine::StripEnds> strip_ends;
   std::optional<engine::DiffractionSpeedTerms> diffraction_speed_terms;
+  std::optional<engine::SurgeModel> surge;
   // Sets the switches that are given and leaves the others.
   void apply_to(engine::ModelOptions& options) const;
   friend bool operator==(const ModelOverrides&, const ModelOverrides&) = default;
@@ -29,6 +30,7 @@ ModelOverrides read_model_table(TomlTable& root);
 const char* radii_axis_name(engine::RadiiOfGyrationAxis axis);
 const char* strip_ends_name(engine::StripEnds ends);
 const char* diffraction_speed_terms_name(engine::DiffractionSpeedTerms terms);
+const char* surge_model_name(engine::SurgeModel model);
 
 // The [model] table that reads back to `options` (every key written).
 std::string write_model_table(const engine::ModelOptions& options);

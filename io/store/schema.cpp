@@ -334,6 +334,7 @@ std::vector<NumericAttribute> hull_attributes(const engine::Hull& hull, const en
        flag(model.radii_of_gyration_axis == engine::RadiiOfGyrationAxis::origin), ""},
       {"model_strip_ends_at_extreme_stations", flag(model.strip_ends == engine::StripEnds::extreme_stations), ""},
       {"model_no_diffraction_speed_terms", flag(model.diffraction_speed_terms == engine::DiffractionSpeedTerms::none), ""},
+      {"model_surge_soding_uncoupled", flag(model.surge == engine::SurgeModel::soding_uncoupled), ""},
   };
 }
 
