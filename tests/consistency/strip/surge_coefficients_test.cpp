@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 
 #include "engine/hull/section_shape.hpp"
+#include "engine/loads/section_diffraction.hpp"
 #include "engine/strip/hull_section_table.hpp"
 #include "tests/support/focused_grid.hpp"
 #include "tests/support/strip_fixture.hpp"
@@ -141,25 +143,28 @@ double asymmetric_slope(double x, double lpp, double zeta) {  // d y / d x at fi
 
 // At U = 0, T_1k = -rho omega^2 int int p_k psi_3 n1 dS with p_3 = 1, p_5 = -x. The second method
 // takes the side y = f(x, z) of the formula, n1 dS = -f_x dz dx, with psi_3 at the 2-D panel midpoints
-// and the strips' midpoint rule in x. It leaves out the half strips at the ends and differs in the
-// quadrature at O(h/L) = 2.5 % of the largest sectional contribution for 41 stations.
-constexpr double kSecondMethod = 0.03;
-TEST(SurgeCoupling, GivesA13AndA15AtZeroSpeedAsTheHullSlopeIntegral) {
+// and the strips' midpoint rule in x, which leaves out the half strips at the ends: its difference
+// from the patches is O(h/L), largest for A15 whose lever x weights the ends.
+struct CouplingPair {
+  cd code13, code15, second13, second15;
+};
+std::vector<CouplingPair> zero_speed_coupling(int stations, int offsets, const std::vector<double>& ratios) {
   const test::WigleyParticulars w;
-  const Hull hull = formula_hull("asymmetric", w.lpp, w.beam, w.draft, 41, 9, asymmetric_half_breadth);
+  const Hull hull = formula_hull("asymmetric", w.lpp, w.beam, w.draft, stations, offsets, asymmetric_half_breadth);
   const Buoyancy b = compute_buoyancy(hull);
   WholeShipMass mass{1025.0 * b.volume, 0.35 * w.beam, 0.25 * w.lpp, 0.25 * w.lpp, 0.0, b.zb, std::nullopt};
-  ShipModel ship{"asymmetric", hull, mass, {}, {{180.0}, {0.0}, {50.0}, {1.0}}, {}, {}};
-  const std::vector<double> grid = test::focused_frequency_grid(hull, {180.0}, {0.0}, {0.75, 1.5}, 12);
+  ShipModel ship{"asymmetric", hull, mass, {}, {{180.0}, {0.0}, {50.0}, ratios}, {}, {}};
+  const std::vector<double> grid = test::focused_frequency_grid(hull, {180.0}, {0.0}, ratios, 12);
   const PreparedHull p = make_prepared_hull(
       ship, build_section_table(section_table_input(hull, grid, IrregularFrequencyTreatment::lid, {})));
   const StripModel& m = p.model;
   const double origin = m.hydrostatics.origin_from_fp;
-  for (double ratio : {0.75, 1.5}) {
-    std::vector<std::string> warnings;
-    const std::vector<WavelengthState> s = assemble_wavelengths(m, p.table, {180.0, 0.0, 50.0}, {ratio}, {}, warnings);
-    const double omega = s[0].wave.encounter_frequency;
-    cd t13 = 0.0, t15 = 0.0;
+  std::vector<std::string> warnings;
+  const std::vector<WavelengthState> s = assemble_wavelengths(m, p.table, {180.0, 0.0, 50.0}, ratios, {}, warnings);
+  std::vector<CouplingPair> out;
+  for (const WavelengthState& st : s) {
+    const double omega = st.wave.encounter_frequency;
+    CouplingPair c{st.radiation(0, 2), st.radiation(0, 4), 0.0, 0.0};
     for (std::size_t k = 0; k < hull.strips().size(); ++k) {
       const Strip& strip = hull.strips()[k];
       const double x = hull.stations()[strip.station].x_from_fp;
@@ -167,19 +172,35 @@ TEST(SurgeCoupling, GivesA13AndA15AtZeroSpeedAsTheHullSlopeIntegral) {
       cd g = 0.0;  // int psi_3 f_x dz over both sides
       for (std::size_t i = 0; i < panels.size(); ++i) {
         const double zeta = -panels[i].mid.z / w.draft;
-        g += 2.0 * s[0].sections[k].psi_heave(static_cast<Eigen::Index>(i)) * asymmetric_slope(x, w.lpp, zeta) *
+        g += 2.0 * st.sections[k].psi_heave(static_cast<Eigen::Index>(i)) * asymmetric_slope(x, w.lpp, zeta) *
              std::abs(panels[i].end.z - panels[i].start.z);
       }
-      t13 += m.density * omega * omega * g * strip.length();
-      t15 -= m.density * omega * omega * g * strip.first_moment(origin);
+      c.second13 += m.density * omega * omega * g * strip.length();
+      c.second15 -= m.density * omega * omega * g * strip.first_moment(origin);
     }
-    const Matrix6cd& t = s[0].radiation;
-    const double a13 = t(0, 2).real() / (omega * omega), a15 = t(0, 4).real() / (omega * omega);
-    EXPECT_GT(std::abs(a13), 1e-3 * m.mass.mass) << "a visible A13 for the asymmetric hull";
-    EXPECT_NEAR(a13, t13.real() / (omega * omega), kSecondMethod * std::abs(a13)) << "lambda/L " << ratio;
-    EXPECT_NEAR(a15, t15.real() / (omega * omega), kSecondMethod * std::abs(a15)) << "lambda/L " << ratio;
-    EXPECT_NEAR(-t(0, 2).imag() / omega, -t13.imag() / omega, kSecondMethod * std::abs(t13.imag() / omega));
-    EXPECT_NEAR(-t(0, 4).imag() / omega, -t15.imag() / omega, kSecondMethod * std::abs(t15.imag() / omega));
+    out.push_back(c);
+  }
+  return out;
+}
+
+double relative(cd a, cd b) { return std::abs(a - b) / std::abs(b); }
+
+// The difference comes from the contour: the patches carry psi_3 linearly between the offsets, the
+// second method at the refined panels. It shrinks from 9 to 17 offsets (measured 1.8 -> 1.0 % for T13,
+// whose fore and aft parts nearly cancel, 1.4 -> 0.3 % for T15) and is within 2 % at 17.
+constexpr double kSecondMethod = 0.02;
+// The asymmetry makes |T13| about a quarter of |T15| / L; a symmetric hull has T13 = 0 at U = 0.
+constexpr double kVisible = 0.05;
+TEST(SurgeCoupling, GivesA13AndA15AtZeroSpeedAsTheHullSlopeIntegral) {
+  const std::vector<double> ratios{0.75, 1.5};
+  const std::vector<CouplingPair> coarse = zero_speed_coupling(41, 9, ratios), fine = zero_speed_coupling(41, 17, ratios);
+  for (std::size_t i = 0; i < ratios.size(); ++i) {
+    SCOPED_TRACE("lambda/L " + std::to_string(ratios[i]));
+    EXPECT_GT(std::abs(fine[i].code13), kVisible * std::abs(fine[i].code15) / 3.0) << "A13 is not negligible (L = 3 m)";
+    EXPECT_LT(relative(fine[i].code13, fine[i].second13), kSecondMethod);
+    EXPECT_LT(relative(fine[i].code15, fine[i].second15), kSecondMethod);
+    EXPECT_LT(relative(fine[i].code13, fine[i].second13), relative(coarse[i].code13, coarse[i].second13));
+    EXPECT_LT(relative(fine[i].code15, fine[i].second15), relative(coarse[i].code15, coarse[i].second15));
   }
 }
 
@@ -201,23 +222,79 @@ TEST(SurgeCoupling, IsOddInTheSpeedForHeaveAndEvenForPitchOnASymmetricHull) {
   EXPECT_NEAR(std::abs(ahead.pitch - astern.pitch), 0.0, kMirror * std::abs(ahead.pitch));
 }
 
+// The heave-equivalent diffraction potential -i omega_0 E psi_3 (surge.md §5) against the exact 2-D
+// diffraction solution at the offsets (engine/loads/section_diffraction), both integrated over the same
+// patches at U = 0: p_D = -rho i omega phi_D. Exact as k -> 0; printed for docs/validation.md.
+TEST(SurgeCoupling, DiffractionForceAgreesWithTheExactTwoDimensionalSolutionInLongWaves) {
+  const test::WigleyParticulars w;
+  const std::vector<double> ratios{0.5, 1.0, 2.0, 4.0};
+  for (double heading : {180.0, 135.0}) {
+    const test::SolvedHull h = test::wigley_case(w, 21, 9, {heading}, {0.0}, ratios, 20);
+    const StripModel& m = h.prepared.model;
+    const Hull& hull = h.prepared.hull;
+    std::vector<std::string> warnings;
+    const std::vector<WavelengthState> s = assemble_wavelengths(m, h.prepared.table, {heading, 0.0, 50.0}, ratios, {}, warnings);
+    for (std::size_t r = 0; r < ratios.size(); ++r) {
+      const IncidentWave& wave = s[r].wave;
+      std::vector<std::vector<cd>> even(hull.strips().size());
+      for (std::size_t k = 0; k < hull.strips().size(); ++k) {
+        const Station& st = hull.stations()[hull.strips()[k].station];
+        std::vector<Point2> at = st.offsets;
+        for (const Point2& q : st.offsets) at.push_back({-q.y, q.z});
+        const std::vector<cd> phi = diffraction_potential(st.offsets, st.kind, wave, m.density, m.gravity, h.prepared.close_fit, at);
+        for (std::size_t i = 0; i < st.offsets.size(); ++i) even[k].push_back(0.5 * (phi[i] + phi[st.offsets.size() + i]));
+      }
+      cd exact = 0.0;
+      const cd iw(0.0, wave.encounter_frequency);
+      for (const SurgeSurfacePoint& g : m.surge_surface.points) {
+        cd phi = 0.0;
+        for (const OffsetWeight& ow : g.weights) phi += ow.value * even[ow.strip][ow.offset];
+        exact -= 2.0 * g.n1_area * (-m.density * iw * phi * std::exp(cd(0.0, -wave.kx * g.x)));
+      }
+      const cd approx = s[r].excitation.diffraction(0), fk = s[r].excitation.froude_krylov(0);
+      std::printf("heading %.0f lambda/L %.1f: FK %.4g, exact %.4g%+.4gi, approx %.4g%+.4gi, |diff|/|exact| %.3f, |diff|/|FK| %.3f\n",
+                  heading, ratios[r], std::abs(fk), exact.real(), exact.imag(), approx.real(), approx.imag(),
+                  std::abs(approx - exact) / std::abs(exact), std::abs(approx - exact) / std::abs(fk));
+    }
+  }
+}
+
 // Long head waves: the ship follows the horizontal orbital motion of the surface, whose
-// displacement is -i zeta_a at the origin, reduced by the surge added mass the 2-D diffraction
-// does not carry: eta1 -> -i M / (M + A11) zeta_a (surge.md §7). Both surge models tend to it; at
-// lambda/L = 20 the departures are O(k T), 2 %, as for the other long-wave limits.
-constexpr double kLongRatio = 20.0;
+// displacement is -i zeta_a at the origin, reduced by the surge added mass the 2-D diffraction does
+// not carry and, in the coupled model, by the strip estimate of B11, which like every 2-D damping
+// falls only like omega: eta1 -> -i rho V / (M + A11 - i B11 / omega) zeta_a (surge.md §7). The
+// departure is O(k L) (the phase of the wave along the hull and M zG eta5): 1.9 % at lambda/L = 20,
+// and it must halve with k.
+constexpr double kLongRatios[2] = {20.0, 40.0};
 constexpr double kWaveFollowing = 0.02;
+constexpr double kFirstOrderInK = 1.8;
 TEST(SurgeModels, FollowTheOrbitalMotionInLongHeadWaves) {
+  const std::vector<double> ratios(std::begin(kLongRatios), std::end(kLongRatios));
   for (SurgeModel model : {SurgeModel::strip_pressure, SurgeModel::soding_uncoupled}) {
     ModelOptions options;
     options.surge = model;
-    const test::SolvedHull h = test::wigley_case(test::WigleyParticulars{}, 21, 9, {180.0}, {0.0}, {kLongRatio}, 30, {},
-                                                 false, options);
-    const ConditionResult r = solve_condition(h.prepared, {180.0, 0.0, 50.0}, {kLongRatio});
+    const test::SolvedHull h = test::wigley_case(test::WigleyParticulars{}, 21, 9, {180.0}, {0.0}, ratios, 30, {}, false, options);
+    SolveOptions with_coefficients;
+    with_coefficients.coefficients = true;
+    const ConditionResult r = solve_condition(h.prepared, {180.0, 0.0, 50.0}, ratios, with_coefficients);
     ASSERT_EQ(r.status, ConditionStatus::ok) << r.message;
     const StripModel& m = h.prepared.model;
-    const cd expected(0.0, -m.mass.mass / (m.mass.mass + m.surge_added_mass));
-    EXPECT_LT(std::abs(r.motion[0] - expected), kWaveFollowing * std::abs(expected)) << r.motion[0];
+    double departure[2];
+    for (std::size_t w = 0; w < 2; ++w) {
+      const double b11_over_omega = r.damping[w * kDegreesOfFreedom * kDegreesOfFreedom] / r.encounter_frequency[w];
+      if (model == SurgeModel::soding_uncoupled) {
+        EXPECT_EQ(b11_over_omega, 0.0);
+      }
+      const cd expected =
+          cd(0.0, -m.density * m.hydrostatics.volume) / cd(m.mass.mass + m.surge_added_mass, -b11_over_omega);
+      const cd eta1 = r.motion[w * kDegreesOfFreedom];
+      departure[w] = std::abs(eta1 - expected) / std::abs(expected);
+      std::printf("surge %s lambda/L %.0f: eta1 %.4f%+.4fi, limit %.4f%+.4fi, B11/(omega M) %.4f\n",
+                  model == SurgeModel::soding_uncoupled ? "soding_uncoupled" : "strip_pressure", ratios[w], eta1.real(),
+                  eta1.imag(), expected.real(), expected.imag(), b11_over_omega / m.mass.mass);
+    }
+    EXPECT_LT(departure[0], kWaveFollowing);
+    EXPECT_GT(departure[0] / departure[1], kFirstOrderInK);
   }
 }
 
