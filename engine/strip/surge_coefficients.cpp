@@ -82,15 +82,12 @@ struct Side {
   const Track* track;
   double x;
   bool flattened;
-  std::optional<std::size_t> strip() const { return flattened ? std::nullopt : std::optional(track->strip); }
 };
 
 // The bilinear patches between the contours of two sides at x_a < x_b, each with 2 x 2 Gauss points.
 // On r(xi, u) = (x, Y, Z), bilinear on the unit square, the outward n dS has the x component
 // (Y_xi Z_u - Z_xi Y_u) dxi du for the clockwise order (surge.md §3).
-void add_patches(const Side& a, const Side& b, SurgeSurface& surface) {
-  std::vector<SurgeSurfacePoint>& out = surface.points;
-  SurgeSurfaceBand band{out.size(), 0, a.strip(), b.strip(), b.x - a.x};
+void add_patches(const Side& a, const Side& b, std::vector<SurgeSurfacePoint>& out) {
   std::vector<double> taus = a.track->t;
   taus.insert(taus.end(), b.track->t.begin(), b.track->t.end());
   std::sort(taus.begin(), taus.end());
@@ -124,8 +121,6 @@ void add_patches(const Side& a, const Side& b, SurgeSurface& surface) {
       }
     }
   }
-  band.end = out.size();
-  surface.bands.push_back(band);
 }
 
 }  // namespace
@@ -144,15 +139,15 @@ SurgeSurface surge_surface(const Hull& hull, double origin_from_fp, bool transom
     const bool a_extreme = j == 0, b_extreme = j + 1 == last;
     if (a_extreme && b_extreme) throw ModelError("surge surface", "the hull has no interior station");
     if (a_extreme) {
-      add_patches({&tracks[1], x_of(0), true}, {&tracks[1], x_of(1), false}, surface);
+      add_patches({&tracks[1], x_of(0), true}, {&tracks[1], x_of(1), false}, surface.points);
     } else if (b_extreme) {
-      if (!transom) add_patches({&tracks[j], x_of(j), false}, {&tracks[j], x_of(last), true}, surface);
+      if (!transom) add_patches({&tracks[j], x_of(j), false}, {&tracks[j], x_of(last), true}, surface.points);
     } else if (stations[j].kind == stations[j + 1].kind) {
-      add_patches({&tracks[j], x_of(j), false}, {&tracks[j + 1], x_of(j + 1), false}, surface);
+      add_patches({&tracks[j], x_of(j), false}, {&tracks[j + 1], x_of(j + 1), false}, surface.points);
     } else {  // a surface-piercing and a submerged section: each closes onto the centreplane halfway
       const double mid = 0.5 * (x_of(j) + x_of(j + 1));
-      add_patches({&tracks[j], x_of(j), false}, {&tracks[j], mid, true}, surface);
-      add_patches({&tracks[j + 1], mid, true}, {&tracks[j + 1], x_of(j + 1), false}, surface);
+      add_patches({&tracks[j], x_of(j), false}, {&tracks[j], mid, true}, surface.points);
+      add_patches({&tracks[j + 1], mid, true}, {&tracks[j + 1], x_of(j + 1), false}, surface.points);
     }
   }
   return surface;
@@ -186,38 +181,26 @@ SurgeCoupling surge_coupling(const SurgeSurface& surface, const SectionTable& ta
     diffraction[s] = cd(0.0, -wave.wave_frequency) * heave_diffraction_factor(table.panels(s), sections[s].psi_heave, wave);
 
   SurgeCoupling out;
-  for (const SurgeSurfaceBand& band : surface.bands) {
-    cd band_heave = 0.0;
-    for (std::size_t i = band.begin; i < band.end; ++i) {
-      const SurgeSurfacePoint& g = surface.points[i];
-      cd psi = 0.0, psi_x = 0.0, phi = 0.0, phi_x = 0.0;
-      for (const OffsetWeight& ow : g.weights) {
-        const cd v = sections[ow.strip].offset_potentials.at(ow.offset).heave;
-        psi += ow.value * v;
-        psi_x += ow.slope * v;
-        phi += ow.value * diffraction[ow.strip] * v;
-        phi_x += ow.slope * diffraction[ow.strip] * v;
-      }
-      // F_1 = -2 sum p n1 dS over both sides (every pressure here is even in y); p_k of STF's radiation
-      // potential i omega p_k(x) psi_3 with p = -rho (i omega + W d/dx) phi (surge.md §4).
-      const double weight = -2.0 * g.n1_area;
-      const cd p3 = -density * iw * (iw * psi + w * psi_x);
-      const cd p5_lever = -g.x - w / iw;  // p_5 = -x - W/(i omega), p_5' = -1
-      const cd p5 = -density * iw * ((iw * p5_lever - w) * psi + w * p5_lever * psi_x);
-      const cd phase = std::exp(cd(0.0, -wave.kx * g.x));
-      const cd pd = -density * phase * (iw * phi + w * (phi_x - cd(0.0, wave.kx) * phi));
-      band_heave += weight * p3;
-      out.pitch += weight * p5;
-      out.diffraction += weight * pd;
+  for (const SurgeSurfacePoint& g : surface.points) {
+    cd psi = 0.0, psi_x = 0.0, phi = 0.0, phi_x = 0.0;
+    for (const OffsetWeight& ow : g.weights) {
+      const cd v = sections[ow.strip].offset_potentials.at(ow.offset).heave;
+      psi += ow.value * v;
+      psi_x += ow.slope * v;
+      phi += ow.value * diffraction[ow.strip] * v;
+      phi_x += ow.slope * diffraction[ow.strip] * v;
     }
-    out.heave += band_heave;
-    // B11 (surge.md §7): the band's b13 = -Im T13 / omega against its b33, the mean of its two sections'.
-    double b33 = 0.0;
-    for (const auto& s : {band.strip_a, band.strip_b}) {
-      if (s) b33 += 0.5 * sections[*s].coefficients.b33 * band.length;
-    }
-    const double b13 = -band_heave.imag() / omega;
-    if (b33 > 0.0) out.damping += b13 * b13 / b33;
+    // F_1 = -2 sum p n1 dS over both sides (every pressure here is even in y); p_k of STF's radiation
+    // potential i omega p_k(x) psi_3 with p = -rho (i omega + W d/dx) phi (surge.md §4).
+    const double weight = -2.0 * g.n1_area;
+    const cd p3 = -density * iw * (iw * psi + w * psi_x);
+    const cd p5_lever = -g.x - w / iw;  // p_5 = -x - W/(i omega), p_5' = -1
+    const cd p5 = -density * iw * ((iw * p5_lever - w) * psi + w * p5_lever * psi_x);
+    const cd phase = std::exp(cd(0.0, -wave.kx * g.x));
+    const cd pd = -density * phase * (iw * phi + w * (phi_x - cd(0.0, wave.kx) * phi));
+    out.heave += weight * p3;
+    out.pitch += weight * p5;
+    out.diffraction += weight * pd;
   }
   return out;
 }

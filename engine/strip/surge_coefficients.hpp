@@ -3,7 +3,6 @@
 // pressures of heave, pitch and diffraction integrated over the hull with the longitudinal normal n1.
 #include <complex>
 #include <cstddef>
-#include <optional>
 #include <vector>
 
 #include "engine/hull/hull.hpp"
@@ -29,14 +28,6 @@ struct SurgeSurfacePoint {
   std::vector<OffsetWeight> weights;
 };
 
-// The points between two neighbouring stations (or between a station and a flattened contour):
-// points[begin, end), the strips of the two contours where they carry a section, and the x extent.
-struct SurgeSurfaceBand {
-  std::size_t begin = 0, end = 0;
-  std::optional<std::size_t> strip_a, strip_b;
-  double length = 0.0;  // m
-};
-
 // The starboard wetted hull as bilinear patches between neighbouring stations, matched at equal
 // normalised arc length, with 2 x 2 Gauss points each (surge.md §3). An extreme station is the
 // neighbouring contour flattened onto the centreplane; with `transom` (IEND = 1) the surface ends at
@@ -44,14 +35,12 @@ struct SurgeSurfaceBand {
 // 2-D potentials give no pressure on the transom face.
 struct SurgeSurface {
   std::vector<SurgeSurfacePoint> points;
-  std::vector<SurgeSurfaceBand> bands;
 };
 SurgeSurface surge_surface(const Hull& hull, double origin_from_fp, bool transom);
 
 // Per unit motion in the convention of the radiation matrix (the force Re{T eta e^{i omega t}}, T =
 // omega^2 A - i omega B) and per unit wave amplitude for the diffraction force (surge.md §4, §5).
 struct SurgeCoupling {
-  double damping = 0.0;              // B11, the strip estimate sum b13^2 / b33 of surge.md §7
   std::complex<double> heave;        // T_13
   std::complex<double> pitch;        // T_15
   std::complex<double> diffraction;  // F1^D

@@ -113,7 +113,6 @@ std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const
                                      model.options.surge_pressure_pitch_moment});
     if (model.options.surge == SurgeModel::strip_pressure) {  // the manual's eq. 8 (docs/theory/surge.md)
       const SurgeCoupling c = surge_coupling(model.surge_surface, table, st.sections, wave, model.density, speed);
-      st.radiation(0, 0) -= cd(0.0, omega * c.damping);  // T11 = omega^2 A11 - i omega B11
       st.radiation(0, 2) = c.heave;
       st.radiation(0, 4) = c.pitch;
       st.excitation.diffraction(0) = c.diffraction;

@@ -107,8 +107,11 @@ TEST(Coefficients, AreSymmetricWithNonNegativeDampingAtZeroSpeed) {
         EXPECT_NEAR(b(i, j), b(j, i), tolerance * std::max(std::abs(b(i, j)), 1e-9 * scale)) << "B" << i + 1 << j + 1;
       }
     }
-    // Radiated energy cannot be negative: B is positive semi-definite.
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(0.5 * (b + b.transpose()));
+    // Radiated energy cannot be negative: B is positive semi-definite. The surge row is left out: it is
+    // one-way coupled (B13, B15 with B31 = B51 = 0 and B11 = 0, docs/theory/surge.md §6-7), so its
+    // symmetric part is no power form; the O(eps^2) terms that would make it one are dropped.
+    const Eigen::Matrix<double, 5, 5> kept = b.bottomRightCorner<5, 5>();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 5, 5>> eig(0.5 * (kept + kept.transpose()));
     EXPECT_GT(eig.eigenvalues().minCoeff(), -kIdentity * scale);
     EXPECT_GT(at(r.added_mass, w, 2, 2), 0.0);
     EXPECT_GT(b(2, 2), 0.0);

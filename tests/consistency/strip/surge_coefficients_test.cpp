@@ -261,8 +261,7 @@ TEST(SurgeCoupling, DiffractionForceAgreesWithTheExactTwoDimensionalSolutionInLo
 
 // Long head waves: the ship follows the horizontal orbital motion of the surface, whose
 // displacement is -i zeta_a at the origin, reduced by the surge added mass the 2-D diffraction does
-// not carry and, in the coupled model, by the strip estimate of B11, which like every 2-D damping
-// falls only like omega: eta1 -> -i rho V / (M + A11 - i B11 / omega) zeta_a (surge.md §7). The
+// not carry: eta1 -> -i rho V / (M + A11) zeta_a, with B11 = 0 in both models (surge.md §7). The
 // departure is O(k L) (the phase of the wave along the hull and M zG eta5): 1.9 % at lambda/L = 20,
 // and it must halve with k.
 constexpr double kLongRatios[2] = {20.0, 40.0};
@@ -282,9 +281,7 @@ TEST(SurgeModels, FollowTheOrbitalMotionInLongHeadWaves) {
     double departure[2];
     for (std::size_t w = 0; w < 2; ++w) {
       const double b11_over_omega = r.damping[w * kDegreesOfFreedom * kDegreesOfFreedom] / r.encounter_frequency[w];
-      if (model == SurgeModel::soding_uncoupled) {
-        EXPECT_EQ(b11_over_omega, 0.0);
-      }
+      EXPECT_EQ(b11_over_omega, 0.0);
       const cd expected =
           cd(0.0, -m.density * m.hydrostatics.volume) / cd(m.mass.mass + m.surge_added_mass, -b11_over_omega);
       const cd eta1 = r.motion[w * kDegreesOfFreedom];
