@@ -38,6 +38,15 @@ TEST(ModelTable, AHullWithoutOneGetsTheDefaults) {
   EXPECT_FALSE(m.model.surge_pressure_pitch_moment);  // STF70 eq. 19
   EXPECT_FALSE(m.model.pitch_restoring_volume_term);  // STF70 eq. 17
   EXPECT_EQ(m.model.radii_of_gyration_axis, engine::RadiiOfGyrationAxis::centre_of_gravity);
+  EXPECT_EQ(m.model.surge, engine::SurgeModel::strip_pressure);  // the manual's eq. 8
+}
+
+TEST(ModelTable, TheSurgeSwitchIsReadWrittenAndChecked) {
+  const engine::ShipModel m = read_hull_toml_text(with_model_table("surge = \"soding_uncoupled\"\n"), "box.toml");
+  EXPECT_EQ(m.model.surge, engine::SurgeModel::soding_uncoupled);
+  EXPECT_TRUE(read_hull_toml_text(write_hull_toml(m), "rewritten") == m);
+  const std::string e = error_of(with_model_table("surge = \"manual\"\n"));
+  EXPECT_NE(e.find("model.surge: found 'manual'; expected \"strip_pressure\" or \"soding_uncoupled\""), std::string::npos) << e;
 }
 
 TEST(ModelTable, SetsEverySwitchOfAHullAndSurvivesARoundTrip) {
@@ -128,6 +137,7 @@ TEST(ModelTable, EverySwitchIsAHullAttributeOfTheStore) {
   EXPECT_EQ(a.at("model_surge_pressure_pitch_moment"), 1.0);
   EXPECT_EQ(a.at("model_pitch_restoring_volume_term"), 0.0);
   EXPECT_EQ(a.at("model_radii_of_gyration_about_origin"), 1.0);
+  EXPECT_EQ(a.at("model_surge_soding_uncoupled"), 0.0);
 }
 
 }  // namespace
