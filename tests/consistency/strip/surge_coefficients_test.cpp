@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 
 #include "engine/hull/section_shape.hpp"
 #include "engine/loads/section_diffraction.hpp"
@@ -224,11 +225,15 @@ TEST(SurgeCoupling, IsOddInTheSpeedForHeaveAndEvenForPitchOnASymmetricHull) {
 
 // The heave-equivalent diffraction potential -i omega_0 E psi_3 (surge.md §5) against the exact 2-D
 // diffraction solution at the offsets (engine/loads/section_diffraction), both integrated over the same
-// patches at U = 0: p_D = -rho i omega phi_D. Exact as k -> 0; printed for docs/validation.md.
+// patches at U = 0: p_D = -rho i omega phi_D. Exact as k -> 0, so the difference must fall with the
+// wavelength; in head seas it is O(k T) of the force (measured 2.3 % at lambda/L 1, 0.7 % at 2), within
+// 3 % from lambda/L 1. Printed for docs/theory/surge.md.
+constexpr double kHeadSeaDiffraction = 0.03;
 TEST(SurgeCoupling, DiffractionForceAgreesWithTheExactTwoDimensionalSolutionInLongWaves) {
   const test::WigleyParticulars w;
   const std::vector<double> ratios{0.5, 1.0, 2.0, 4.0};
   for (double heading : {180.0, 135.0}) {
+    double previous = std::numeric_limits<double>::infinity();
     const test::SolvedHull h = test::wigley_case(w, 21, 9, {heading}, {0.0}, ratios, 20);
     const StripModel& m = h.prepared.model;
     const Hull& hull = h.prepared.hull;
@@ -255,6 +260,12 @@ TEST(SurgeCoupling, DiffractionForceAgreesWithTheExactTwoDimensionalSolutionInLo
       std::printf("heading %.0f lambda/L %.1f: FK %.4g, exact %.4g%+.4gi, approx %.4g%+.4gi, |diff|/|exact| %.3f, |diff|/|FK| %.3f\n",
                   heading, ratios[r], std::abs(fk), exact.real(), exact.imag(), approx.real(), approx.imag(),
                   std::abs(approx - exact) / std::abs(exact), std::abs(approx - exact) / std::abs(fk));
+      const double difference = std::abs(approx - exact) / std::abs(exact);
+      EXPECT_LT(difference, previous) << "heading " << heading << " lambda/L " << ratios[r];
+      if (heading == 180.0 && ratios[r] >= 1.0) {
+        EXPECT_LT(difference, kHeadSeaDiffraction) << "lambda/L " << ratios[r];
+      }
+      previous = difference;
     }
   }
 }
