@@ -25,9 +25,11 @@ def measured():
     return [r for r in rows if r["x_name"] == "lambda_over_L" and r["quantity"] in ("heave_rao", "pitch_rao_2pi")]
 
 
-def computed(seasweep, model, folder):
+def computed(seasweep, model, folder, surge=None):
     toml = os.path.join(ROOT, "configs", "hulls", f"wigley-{model}.toml")
     text = open(toml).read().replace("froude_numbers = [0.2, 0.3]", "froude_numbers = [0.0, 0.2, 0.3]")
+    if surge:
+        text += f'\n[model]\nsurge = "{surge}"\n'  # docs/theory/surge.md
     path = os.path.join(folder, f"wigley-{model}.toml")
     with open(path, "w") as f:
         f.write(text)
@@ -41,11 +43,12 @@ def main():
     p = argparse.ArgumentParser()
     p.add_argument("--seasweep", default=os.path.join(ROOT, "build", "apps", "seasweep", "seasweep"))
     p.add_argument("--out", default=os.path.join(ROOT, "docs", "img", "wigley_motions.png"))
+    p.add_argument("--surge", choices=["strip_pressure", "soding_uncoupled"], help="[model] surge (default: the hull's)")
     a = p.parse_args()
     data = measured()
     models = {"1": "I", "3": "III"}
     with tempfile.TemporaryDirectory() as folder:
-        runs = {m: computed(a.seasweep, m, folder) for m in models}
+        runs = {m: computed(a.seasweep, m, folder, a.surge) for m in models}
     fig, axes = plt.subplots(2, 3, figsize=(13, 7), sharex=True)
     print("| hull | Fn | lambda/L | quantity | SeaSweep | Journee | difference |")
     print("|---|---|---|---|---|---|---|")
