@@ -8,7 +8,7 @@
 
 namespace seasweep::engine {
 
-// The speed terms of the sectional diffraction force in the loads (docs/theory/sea-loads.md §5).
+// The speed terms of the sectional diffraction force in the loads (docs/theory/sea-loads.md §9).
 enum class DiffractionSpeedTerms {
   // STF70 eqs. 73-75: the density D + W d/dxi [D/(i omega_e)], the pressure of the strip diffraction
   // potential; the cut-end and distributed terms carry (U / i omega_e) D. The default.
@@ -43,7 +43,7 @@ struct ModelOptions {
   // so lateral forces converge at first order; extreme_stations is second order (docs/theory/hull.md
   // "The ends"). Applied to the hull where it is read (Hull::with_strip_ends), so motions and loads share it.
   StripEnds strip_ends = StripEnds::midpoints;
-  // Default stf (STF70 eqs. 73-75); none is the loads-only alternative of docs/theory/sea-loads.md §5.
+  // Default stf (STF70 eqs. 73-75); none is the loads-only alternative of docs/theory/sea-loads.md §9.
   DiffractionSpeedTerms diffraction_speed_terms = DiffractionSpeedTerms::stf;
   friend bool operator==(const ModelOptions&, const ModelOptions&) = default;
 };

@@ -11,7 +11,7 @@ Vector6cd motions_from_stored(const Vector6cd& stored, double wavenumber) {
 }
 
 PointMotion point_motion(const Vector6cd& eta, double encounter_frequency, const ShipPoint& p) {
-  // Small rotations (eta4, eta5, eta6) about +x, +y, +z: X = xi + theta x r (point-motion.md §1).
+  // Small rotations (eta4, eta5, eta6) about +x, +y, +z: X = xi + theta x r (docs/theory/point-motion.md §1).
   PointMotion m;
   m.displacement << eta(0) + eta(4) * p.z - eta(5) * p.y,  //
       eta(1) + eta(5) * p.x - eta(3) * p.z,                //

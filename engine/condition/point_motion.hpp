@@ -30,17 +30,17 @@ struct PointMotion {
 // stored form (ConditionResult::motion: rotations per wave slope k zeta_a), k the wavenumber (rad/m).
 Vector6cd motions_from_stored(const Vector6cd& stored, double wavenumber);
 
-// X = xi + theta x r (point-motion.md §1), V = i omega_e X, A = -omega_e^2 X with the signed
+// X = xi + theta x r (docs/theory/point-motion.md §1), V = i omega_e X, A = -omega_e^2 X with the signed
 // encounter frequency (rad/s). `eta` in the engine's form (rotations in rad).
 PointMotion point_motion(const Vector6cd& eta, double encounter_frequency, const ShipPoint& point);
 
 // The incident wave's elevation at (x, y) of the frame moving with the ship, per unit amplitude:
-// exp(-i (k_x x + k_y y)) (the crest is at the origin at t = 0; point-motion.md §2).
+// exp(-i (k_x x + k_y y)) (the crest is at the origin at t = 0; docs/theory/point-motion.md §2).
 std::complex<double> incident_elevation(const IncidentWave& wave, double x, double y);
 
 // Vertical motion of the local incident wave relative to the point, zeta(x, y) - X_z, per unit wave
 // amplitude (positive when the water rises past the point). The radiated and diffracted waves are
-// not included (point-motion.md §3 says why).
+// not included (docs/theory/point-motion.md §3 says why).
 std::complex<double> relative_motion(const Vector6cd& eta, const IncidentWave& wave, const ShipPoint& point);
 
 }  // namespace seasweep::engine

@@ -88,7 +88,7 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
     const double wave_slope = M_PI / condition.wave_steepness;  // k zeta_a = pi / (lambda/H)
     r.roll = iterate_roll(states, hull.roll_damping ? &*hull.roll_damping : nullptr, wave_slope, froude_index, roll, r.warnings);
 
-    // Shears per rho g zeta_a B Lpp, moments per rho g zeta_a B Lpp^2, pressure per rho g zeta_a (conventions.md).
+    // Shears per rho g zeta_a B Lpp, moments per rho g zeta_a B Lpp^2, pressure per rho g zeta_a (docs/conventions.md).
     const StripModel& m = hull.model;
     const double rho_g = m.density * m.gravity, shear_scale = rho_g * m.beam * m.lpp, moment_scale = shear_scale * m.lpp;
     std::vector<PressurePoint> points;
@@ -119,7 +119,7 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
         }
       }
     }
-    std::size_t diffraction_speed_flagged = 0;  // docs/theory/sea-loads.md §5
+    std::size_t diffraction_speed_flagged = 0;  // docs/theory/sea-loads.md §9
     for (std::size_t w = 0; w < nw; ++w) {
       const WavelengthState& s = states[w];
       r.wave_frequency[w] = s.wave.wave_frequency;
@@ -167,7 +167,7 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
       r.warnings.push_back(std::to_string(diffraction_speed_flagged) + " of " + std::to_string(nw) +
                            " wavelengths have |omega_0 / omega_e| above " + number(kDiffractionSpeedFactorWarning) +
                            ": the STF diffraction speed terms multiply the sectional diffraction force there, so the "
-                           "shears and torsion are unreliable (docs/theory/sea-loads.md §5)");
+                           "shears and torsion are unreliable (docs/theory/sea-loads.md §9)");
     }
     r.status = !r.roll.converged ? ConditionStatus::roll_not_converged
                : r.warnings.empty()  ? ConditionStatus::ok

@@ -1,6 +1,6 @@
 #pragma once
 // The motions of one condition (heading, Froude number, wave steepness) over the sweep's
-// wavelengths: a pure function, safe to call from any thread (architecture.md).
+// wavelengths: a pure function, safe to call from any thread (docs/architecture.md).
 #include <vector>
 
 #include "engine/condition/prepared_hull.hpp"
@@ -27,7 +27,7 @@ struct SolveOptions {
 };
 
 // Solves the surge-heave-pitch and sway-roll-yaw systems at every wavelength ratio (lambda/Lpp):
-//   [-omega_e^2 (M + A) + i omega_e B + C] eta = F   (strip-theory-stf.md §2),
+//   [-omega_e^2 (M + A) + i omega_e B + C] eta = F   (docs/theory/strip-theory.md §2),
 // with 2-D data from the hull's table at |omega_e| (conjugated where omega_e < 0, since a motion
 // Re{X e^{i omega t}} at omega < 0 is the conjugate problem at |omega|), and the viscous roll
 // damping of the hull's model by the quasi-linear roll iteration (engine/roll/roll_iteration.hpp);

@@ -1,5 +1,5 @@
 #pragma once
-// The hull form coefficients of the strip model (docs/theory/hull.md §Form coefficients).
+// The hull form coefficients of the strip model (docs/theory/hull.md §5).
 #include "engine/hull/hull.hpp"
 
 namespace seasweep::engine {

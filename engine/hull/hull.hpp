@@ -39,7 +39,7 @@ struct Strip {
   friend bool operator==(const Strip&, const Strip&) = default;
 };
 
-// How far the end strips reach (docs/theory/hull.md, "The ends"). `midpoints` (SMP's layout, the
+// How far the end strips reach (docs/theory/hull.md §1.1). `midpoints` (SMP's layout, the
 // default): every strip reaches halfway to each neighbour, so the half-spacings next to the extreme
 // stations are left out and a sectional quantity that does not vanish at the ends (the sway and roll
 // added mass and exciting force of a hull with draft at its ends) integrates at first order in the

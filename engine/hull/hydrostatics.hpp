@@ -53,7 +53,7 @@ inline constexpr double kMaxMetacentricHeightToBeam = 10.0;
 // Integrals over the strips (uniform cylinders, hull.hpp), the same ones the strip theory uses:
 //   volume = int A dx; LCB, zB its first moments; A_wp = int 2b dx; BM_T = int (2b)^3/12 dx / V;
 //   BM_L = (int x^2 2b dx - A_wp LCF^2) / V; GM = zB + BM - zG;
-//   C33 = rho g A_wp, C35 = -rho g int x 2b dx (strip-theory-stf.md §5),
+//   C33 = rho g A_wp, C35 = -rho g int x 2b dx (docs/theory/strip-theory.md §5),
 //   C55 = rho g int x^2 2b dx, plus rho g V zB - M g zG with model.pitch_restoring_volume_term
 //         (STF70 eq. 17 has no such term; docs/theory/model-switches.md, docs/theory/hull.md),
 //   C44 = rho g (int (2b)^3/12 dx + V zB) - M g zG, which is rho g V GM_T when M = rho V.

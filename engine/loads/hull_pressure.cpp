@@ -121,7 +121,7 @@ std::vector<PointPressure> hull_pressures(const StripModel& model, const Hull& h
   };
 
   // Potentials at the relative point position t of the station of strip s, on one side; the
-  // diffraction potential with its phase exp(-i k_x x) (strip-theory-stf.md §4).
+  // diffraction potential with its phase exp(-i k_x x) (docs/theory/strip-theory.md §4).
   const auto potentials = [&](std::size_t s, double t, bool port) {
     const std::vector<ModePotentials>& offs = state.sections[s].offset_potentials;
     const double eps = port ? -1.0 : 1.0;  // psi(-y, z) = eps psi(y, z): +1 heave, -1 sway and roll
@@ -133,7 +133,7 @@ std::vector<PointPressure> hull_pressures(const StripModel& model, const Hull& h
     });
   };
 
-  // Uniform option: p_D = f^D_3 / B per section (pressure.md §2, option 1).
+  // Uniform option: p_D = f^D_3 / B per section (docs/theory/pressure.md §2.3, option 1).
   std::vector<cd> d3;  // D_3 / (i w) at the station of each strip, with its phase
   if (!strip_diffraction) {
     const std::vector<SectionalExcitation> e = sectional_excitation(table, state.sections, wave, rho, g);
@@ -159,11 +159,11 @@ std::vector<PointPressure> hull_pressures(const StripModel& model, const Hull& h
     return at_relative_index(offs.size(), t, value).heave;
   };
 
-  // sea-loads.md §3: f^H_3 = i w G_3 + W dG_3/dx, d/dx of the section integral of psi_3.
+  // docs/theory/sea-loads.md §3: f^H_3 = i w G_3 + W dG_3/dx, d/dx of the section integral of psi_3.
   // The difference along the n-th offsets misses the change of the contour itself (about half of
   // dG_3/dx on a Wigley hull), so the derivative of psi_3 gets lambda psi_3, lambda chosen so that
   // the polygon integral of the pressure is the central difference of the polygon integral of
-  // psi_3, for any section shape (lambda = d ln B/dx for sections similar in y; docs/theory/sea-loads.md §4).
+  // psi_3, for any section shape (lambda = d ln B/dx for sections similar in y; docs/theory/pressure.md §5).
   // psi_3 acts on the vertical force only, so this one condition fixes lambda; zero for a strip whose
   // integral vanishes.
   std::map<std::size_t, cd> heave_stretch;  // lambda (1/m) per strip with pressure points
@@ -204,11 +204,11 @@ std::vector<PointPressure> hull_pressures(const StripModel& model, const Hull& h
     dx.heave += heave_stretch.at(s) * here.heave;
 
     PointPressure p;
-    // pressure.md §2: the incident wave and the hydrostatic part due to the motion.
+    // docs/theory/pressure.md §2.1: the incident wave and the hydrostatic part due to the motion.
     p.incident =
         rho * g * std::exp(wave.wavenumber * pt.z) * std::exp(cd(0.0, -(wave.kx * pt.x + wave.ky * pt.y)));
     p.hydrostatic = -rho * g * (eta(2) + pt.y * eta(3) - pt.x * eta(4));
-    // pressure.md §2: p_k = -rho [(i w p_k + W p_k') phi0_J + W p_k d(phi0_J)/dx], phi0 = i w psi,
+    // docs/theory/pressure.md §2.2: p_k = -rho [(i w p_k + W p_k') phi0_J + W p_k d(phi0_J)/dx], phi0 = i w psi,
     // p5 = -x - W/(i w), p6 = x + W/(i w).
     const auto mode = [&](cd pk, double dpk, cd psi, cd dpsi) {
       return -rho * ((iw * pk + inflow * dpk) * iw * psi + inflow * pk * iw * dpsi);

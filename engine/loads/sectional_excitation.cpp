@@ -28,7 +28,7 @@ std::vector<SectionalExcitation> sectional_excitation(const SectionTable& table,
     double area_weight = 0.0, area_height_weight = 0.0;
     for (std::size_t i = 0; i < panels.size(); ++i) {
       const Panel& p = panels[i];
-      // strip-theory-stf.md §4: f^FK_J = -rho g int_C n_J e^{kz} e^{-i k_y y} dl, both sides.
+      // docs/theory/strip-theory.md §4: f^FK_J = -rho g int_C n_J e^{kz} e^{-i k_y y} dl, both sides.
       for (double node : {-kPanelGaussNode, kPanelGaussNode}) {
         const double y = p.mid.y + 0.5 * node * p.length * p.tangent.y;
         const double z = p.mid.z + 0.5 * node * p.length * p.tangent.z;
@@ -42,7 +42,7 @@ std::vector<SectionalExcitation> sectional_excitation(const SectionTable& table,
         area_weight += 2.0 * c * f_z * p.normal.z * dl;
         area_height_weight += 2.0 * c * z * z * height_kernel(k * z) * p.normal.z * dl;
       }
-      // strip-theory-stf.md §4: D_J = rho omega omega_0 int psi_J (n3 - i (k_y/k) n2) e^{kz} e^{-i k_y y} dl.
+      // docs/theory/strip-theory.md §4: D_J = rho omega omega_0 int psi_J (n3 - i (k_y/k) n2) e^{kz} e^{-i k_y y} dl.
       const double w = std::exp(k * p.mid.z) * p.length;
       const double c = std::cos(ky * p.mid.y), sn = std::sin(ky * p.mid.y);
       const Eigen::Index ii = static_cast<Eigen::Index>(i);

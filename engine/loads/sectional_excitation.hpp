@@ -1,6 +1,6 @@
 #pragma once
 // The wave exciting force per unit length of each strip: Froude-Krylov and the STF diffraction
-// quantity D_J (strip-theory-stf.md §4), by the same quadrature as engine/strip/exciting_forces,
+// quantity D_J (docs/theory/strip-theory.md §4), by the same quadrature as engine/strip/exciting_forces,
 // so that the sectional loads integrate to exactly the forces of the equations of motion.
 #include <complex>
 #include <vector>

@@ -14,13 +14,13 @@ namespace {
 
 using cd = std::complex<double>;
 
-// A lever function l(xi) = c0 + c1 xi of sea-loads.md §4.
+// A lever function l(xi) = c0 + c1 xi of docs/theory/sea-loads.md §4.
 struct Lever {
   double c0 = 0.0, c1 = 0.0;
   double at(double x) const { return c0 + c1 * x; }
 };
 
-// A sectional quantity linear in xi along a strip, g0 + g1 xi (G_J of sea-loads.md §3).
+// A sectional quantity linear in xi along a strip, g0 + g1 xi (G_J of docs/theory/sea-loads.md §3).
 struct Linear {
   cd g0, g1;
   cd at(double x) const { return g0 + g1 * x; }
@@ -35,7 +35,7 @@ cd lever_integral(const Lever& l, const Linear& g, const StripSpan& s) {
 struct StripTerms {
   StripSpan span;
   double station_x = 0.0;  // program frame: where the strip's section lies
-  Linear g2, g3, g4;  // G_J = sum_k Pi_JK p_k eta_k (sea-loads.md §3), J = sway, heave, roll
+  Linear g2, g3, g4;  // G_J = sum_k Pi_JK p_k eta_k (docs/theory/sea-loads.md §3), J = sway, heave, roll
   cd d2, d3, d4;      // D_J at x = 0 (times exp(-i k_x x))
   cd e2, e3, e4;      // f^FK_J + D_J at x = 0
   Linear restoring3;  // -f^S_3 = rho g B (eta3 - xi eta5)
@@ -56,14 +56,14 @@ struct Context {
 };
 
 // The loads on the strips [0, last] and the masses forward of x0 (all of them for the whole ship),
-// moments about (x0, 0, 0) (sea-loads.md §4, boxed):
+// moments about (x0, 0, 0) (docs/theory/sea-loads.md §4, boxed):
 //   V = int l [inertia - i w G - f^S - f^FK - D] + W int l' Q - W l(x0) Q(x0) - S l(x_T) Q_T(x_T),
-// Q = G + D / (i w) (G alone in the first two speed terms for DiffractionSpeedTerms::none, docs/theory/
-// sea-loads.md §5). The cut-end term is taken at an interior cut; the transom term where the equations of motion have it and it lies forward of the cut (at the cut it is the cut-end term).
+// Q = G + D / (i w) (G alone in the first two speed terms for DiffractionSpeedTerms::none,
+// docs/theory/sea-loads.md §9). The cut-end term is taken at an interior cut; the transom term where the equations of motion have it and it lies forward of the cut (at the cut it is the cut-end term).
 LoadVector forward_part(const Context& c, std::size_t last, double x0, bool whole_ship) {
   const Vector6cd& eta = c.state.eta;
   const double omega = c.state.wave.encounter_frequency, w2 = omega * omega, g = c.model.gravity;
-  const double inflow = c.state.speed;  // W_x = +V in the program frame (strip-theory-stf.md §1)
+  const double inflow = c.state.speed;  // W_x = +V in the program frame (docs/theory/strip-theory.md §1)
   const cd iw = c.iw;
   const Lever shear{1.0, 0.0}, bending5{x0, -1.0}, bending6{-x0, 1.0};
   LoadVector v = LoadVector::Zero();
@@ -81,7 +81,7 @@ LoadVector forward_part(const Context& c, std::size_t last, double x0, bool whol
         inflow * bending5.c1 *
             (t.g3.g0 * t.span.moment0() + t.g3.g1 * t.span.moment1() + c.diffraction_speed * t.d3 * e.e0 / iw);
     // The tilted buoyancy, only where C55 has the volume term (ModelOptions), so that the loads close. STF's V5
-    // has no moments of longitudinal forces (STF70 eq. 68, docs/theory/sea-loads.md §2).
+    // has no moments of longitudinal forces (STF70 eq. 68, docs/theory/sea-loads.md §7).
     v(kVerticalBending) += c.volume_term * t.restoring5 * t.span.length();
     // STF70 eqs. 67-69: horizontal shear, torsion and horizontal bending.
     v(kHorizontalShear) += -iw * lever_integral(shear, t.g2, t.span) - t.e2 * phase(shear);
@@ -93,7 +93,7 @@ LoadVector forward_part(const Context& c, std::size_t last, double x0, bool whol
             (t.g2.g0 * t.span.moment0() + t.g2.g1 * t.span.moment1() + c.diffraction_speed * t.d2 * e.e0 / iw);
   }
 
-  // Q_J = G_J + D_J / (i omega) of strip s evaluated at x (docs/theory/sea-loads.md §2).
+  // Q_J = G_J + D_J / (i omega) of strip s evaluated at x (docs/theory/sea-loads.md §7).
   struct Momentum {
     cd q2, q3, q4;
   };
@@ -113,7 +113,7 @@ LoadVector forward_part(const Context& c, std::size_t last, double x0, bool whol
   const auto& ts = c.model.transom_strip;
   if (!whole_ship) {
     // STF70 eqs. 73-74: (U / i omega) h_j at xi = x, with Q at the cut interpolated linearly between the
-    // stations of the two strips that meet there (docs/theory/sea-loads.md §2); each strip's explicit xi-dependence
+    // stations of the two strips that meet there (docs/theory/sea-loads.md §7); each strip's explicit xi-dependence
     // (the p_k factors and the wave phase) is evaluated at the cut. A cut at the transom takes the
     // transom strip's own value, as the equations of motion do.
     if (ts && *ts == last) {
@@ -130,7 +130,7 @@ LoadVector forward_part(const Context& c, std::size_t last, double x0, bool whol
     end_term(momentum(*ts, c.model.transom_x), c.model.transom_x, std::abs(inflow));  // IEND = 1
   }
 
-  // Inertia and weight of the point masses (sea-loads.md §3); moments about (x0, 0, 0).
+  // Inertia and weight of the point masses (docs/theory/sea-loads.md §3); moments about (x0, 0, 0).
   const double origin = c.model.hydrostatics.origin_from_fp;
   for (const SectionMass& m : c.masses) {
     const double xi = m.x_from_fp - origin, z = m.z;
@@ -220,7 +220,7 @@ SectionalLoads sectional_loads(const StripModel& model, const Hull& hull, const 
     StripTerms& t = c.strips[s];
     t.span = model.spans[s];
     t.station_x = station.x_from_fp - origin;
-    // p5 = -xi - W/(i w), p6 = xi + W/(i w) (strip-theory-stf.md §3).
+    // p5 = -xi - W/(i w), p6 = xi + W/(i w) (docs/theory/strip-theory.md §3).
     t.g3 = {pi33 * (eta(2) - speed_term * eta(4)), -pi33 * eta(4)};
     t.g2 = {pi22 * (eta(1) + speed_term * eta(5)) + pi24 * eta(3), pi22 * eta(5)};
     t.g4 = {pi42 * (eta(1) + speed_term * eta(5)) + pi44 * eta(3), pi42 * eta(5)};
@@ -228,7 +228,7 @@ SectionalLoads sectional_loads(const StripModel& model, const Hull& hull, const 
     t.d2 = x.diffraction_sway, t.d3 = x.diffraction_heave, t.d4 = x.diffraction_roll;
     t.e2 = x.froude_krylov_sway + t.d2, t.e3 = x.froude_krylov_heave + t.d3,
     t.e4 = x.froude_krylov_roll + t.d4;
-    // sea-loads.md §3: restoring densities that sum to C33, C35, C44 and C55 of the model.
+    // docs/theory/sea-loads.md §3: restoring densities that sum to C33, C35, C44 and C55 of the model.
     t.restoring3 = {rho_g * beam * eta(2), -rho_g * beam * eta(4)};
     t.restoring4 = rho_g * (beam * beam * beam / 12.0 + p.area * p.centroid_z) * eta(3);
     t.restoring5 = rho_g * p.area * p.centroid_z * eta(4);

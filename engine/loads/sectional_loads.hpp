@@ -27,16 +27,16 @@ enum LoadComponent : int {
 };
 
 // Above this |omega_0 / omega_e| the diffraction speed terms multiply the sectional diffraction force
-// by more than 2 (docs/theory/sea-loads.md §5): the loads get a warning (following and quartering seas at speed).
+// by more than 2 (docs/theory/sea-loads.md §9): the loads get a warning (following and quartering seas at speed).
 inline constexpr double kDiffractionSpeedFactorWarning = 2.0;
 
 // |omega_0 / omega_e| = |1 - W k_x / omega_e|: the factor the STF speed terms give the wave-phase part of
-// the sectional diffraction force (docs/theory/sea-loads.md §5).
+// the sectional diffraction force (docs/theory/sea-loads.md §9).
 double diffraction_speed_factor(const IncidentWave& wave);
 
 struct LoadOptions {
   // Height (m above the waterline) of the longitudinal axis the torsion V4 is taken about:
-  // V4(z_r) = V4(0) + z_r V2 (sea-loads.md §4). 0: the waterline, the axis of the roll equation.
+  // V4(z_r) = V4(0) + z_r V2 (docs/theory/sea-loads.md §4). 0: the waterline, the axis of the roll equation.
   double torsion_axis_z = 0.0;
 };
 
@@ -47,7 +47,7 @@ struct SectionalLoads {
   // exactly when the equations of motion have it: minus the residuals of the equations of motion
   // (zero for mass data consistent with the mass matrix), except that V5, as STF70 eq. 68 defines it,
   // also lacks the moments about the waterline of the longitudinal forces the equations carry
-  // (docs/theory/sea-loads.md §1-2).
+  // (docs/theory/sea-loads.md §6-7).
   LoadVector aft_end = LoadVector::Zero();
 };
 
@@ -65,7 +65,7 @@ SectionalLoads sectional_loads(const StripModel& model, const Hull& hull, const 
                                const LoadOptions& options = {});
 
 // max over the components of |aft_end_v| / max over the cuts of |V_v|: the closure residual (V5 with
-// the whole-ship longitudinal-force moments removed from aft_end first, docs/theory/sea-loads.md §2).
+// the whole-ship longitudinal-force moments removed from aft_end first, docs/theory/sea-loads.md §7).
 double closure_residual(const SectionalLoads& loads);
 
 }  // namespace seasweep::engine

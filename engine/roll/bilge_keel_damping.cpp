@@ -7,7 +7,7 @@ namespace seasweep::engine {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// 1 - cos(45 deg): the keel sits at the middle of the bilge circle (roll-damping.md §5.5).
+// 1 - cos(45 deg): the keel sits at the middle of the bilge circle (docs/theory/roll-damping.md §6).
 constexpr double kMidBilgeInset = 1.0 - std::numbers::sqrt2 / 2.0;
 // 1 - pi/4: the girth saved by the bilge circle, per R, against a sharp corner.
 constexpr double kBilgeGirthSaving = 1.0 - kPi / 4.0;
@@ -27,18 +27,18 @@ constexpr double kPressureLengthWidth = 1.95;
 
 double ikeda_bilge_keel_radius(const RollSectionShape& section, double og) {
   const double d = section.draft, r_d = section.bilge_radius / d;
-  // roll-damping.md §5.5
+  // docs/theory/roll-damping.md §6
   return d *
          std::hypot(section.half_beam_to_draft() - kMidBilgeInset * r_d, 1.0 - og / d - kMidBilgeInset * r_d);
 }
 
 double ikeda_bilge_velocity_factor(double area_coefficient) {
-  // roll-damping.md §5.5
+  // docs/theory/roll-damping.md §6
   return 1.0 + kVelocityFactorAmplitude * std::exp(-kVelocityFactorDecay * (1.0 - area_coefficient));
 }
 
 HullPressureIntegrals ikeda_hull_pressure_integrals(double h0, double m1, double m2, double s0) {
-  // Himeno (1981) m1 ... m8 (docs/theory/roll-damping.md §Bilge keels).
+  // Himeno (1981) m1 ... m8 (docs/theory/roll-damping.md §6).
   const double m3 = 1.0 - m1 - m2;
   const double m4 = h0 - m1;
   const double girth_side = 1.0 - kBilgeGirthSaving * m1;   // waterline to keel, per d (1 - 0.215 m1)
@@ -71,10 +71,10 @@ BilgeKeelDampingPerLength ikeda_bilge_keel_damping_per_length(const BilgeKeelSec
   // phi_a times the period term 22.5 b/(pi r f phi_a), finite as phi_a -> 0.
   const double period_term_times_amplitude = kDragPeriodSlope * b / (kPi * r * f);
   BilgeKeelDampingPerLength out;
-  // roll-damping.md §5.5, normal force with f^2 (the keel sees the velocity f r phi').
+  // docs/theory/roll-damping.md §6, normal force with f^2 (the keel sees the velocity f r phi').
   out.normal_force = 8.0 / (3.0 * kPi) * density * r * r * r * b * f * f * omega *
                      (period_term_times_amplitude + kDragConstant * amplitude);
-  // roll-damping.md §5.5, hull pressure; S0 is a length (the 1.95 multiplies b).
+  // docs/theory/roll-damping.md §6, hull pressure; S0 is a length (the 1.95 multiplies b).
   const double s0 = kPressureLengthAmplitude * kPi * f * r * amplitude + kPressureLengthWidth * b;
   const HullPressureIntegrals i =
       ikeda_hull_pressure_integrals(s.half_beam_to_draft(), s.bilge_radius / d, p.og / d, s0 / d);

@@ -26,7 +26,7 @@ constexpr double kCpConstant = 3.0;
 constexpr double kEddySpeedConstant = 0.04;
 
 double lewis_radius(double m, const LewisForm& f, double psi) {
-  // roll-damping.md §5.3, r_max(psi)
+  // docs/theory/roll-damping.md §5.1, r_max(psi)
   const double y = (1.0 + f.a1) * std::sin(psi) - f.a3 * std::sin(3.0 * psi);
   const double z = (1.0 - f.a1) * std::cos(psi) + f.a3 * std::cos(3.0 * psi);
   return m * std::hypot(y, z);
@@ -35,7 +35,7 @@ double lewis_radius(double m, const LewisForm& f, double psi) {
 }  // namespace
 
 LewisForm lewis_form(double half_beam_to_draft, double area_coefficient) {
-  // roll-damping.md §5.3
+  // docs/theory/roll-damping.md §5.1
   const double h = (half_beam_to_draft - 1.0) / (half_beam_to_draft + 1.0);
   const double s = 4.0 * area_coefficient / kPi;
   const double c1 = (3.0 + s) + (1.0 - s) * h * h;
@@ -44,7 +44,7 @@ LewisForm lewis_form(double half_beam_to_draft, double area_coefficient) {
 }
 
 double ikeda_estimated_bilge_radius(double beam, double draft, double area_coefficient) {
-  // roll-damping.md §5.3
+  // docs/theory/roll-damping.md §5.1
   const double h0 = 0.5 * beam / draft;
   const double r = 2.0 * draft * std::sqrt(std::max(0.0, h0 * (area_coefficient - 1.0) / (kPi - 4.0)));
   return std::min(r, h0 >= 1.0 ? draft : 0.5 * beam);
@@ -55,7 +55,7 @@ double ikeda_eddy_coefficient(const RollSectionShape& section, double og) {
   const double og_d = og / d, r_d = section.bilge_radius / d;
   const LewisForm f = lewis_form(h0, sigma);
   const double m = section.beam / (2.0 * (1.0 + f.a1 + f.a3));
-  // roll-damping.md §5.3: the point of maximum radius, psi1 = 0 or psi2.
+  // docs/theory/roll-damping.md §5.1: the point of maximum radius, psi1 = 0 or psi2.
   double psi2 = 0.0;
   if (f.a3 != 0.0) psi2 = 0.5 * std::acos(std::clamp(f.a1 * (1.0 + f.a3) / (4.0 * f.a3), -1.0, 1.0));
   const double r1 = lewis_radius(m, f, 0.0), r2 = lewis_radius(m, f, psi2);
@@ -68,7 +68,7 @@ double ikeda_eddy_coefficient(const RollSectionShape& section, double og) {
                    ((6.0 - 3.0 * a1) * a3 * a3 + (a1 * a1 - 3.0 * a1) * a3 + a1 * a1) * std::cos(psi);
   const double b = -2.0 * a3 * std::sin(5.0 * psi) + a1 * (1.0 - a3) * std::sin(3.0 * psi) +
                    ((6.0 + 3.0 * a1) * a3 * a3 + (3.0 * a1 + a1 * a1) * a3 + a1 * a1) * std::sin(psi);
-  // roll-damping.md §5.3: the velocity ratio gamma about the roll axis.
+  // docs/theory/roll-damping.md §5.1: the velocity ratio gamma about the roll axis.
   const double h0_axis = h0 / (1.0 - og_d);
   const double sigma_axis = (sigma - og_d) / (1.0 - og_d);
   const double f3 = 1.0 + kF3Amplitude * std::exp(-kF3Decay * (1.0 - sigma) * (1.0 - sigma));
@@ -90,13 +90,13 @@ double ikeda_eddy_damping_per_length(const RollSectionShape& section, double og,
                                      double amplitude, double density) {
   if (section.beam <= 0.0 || section.draft <= 0.0) return 0.0;
   const double d2 = section.draft * section.draft;
-  // roll-damping.md §5.3
+  // docs/theory/roll-damping.md §5.1
   return 4.0 / (3.0 * kPi) * density * d2 * d2 * omega * amplitude * ikeda_eddy_coefficient(section, og);
 }
 
 double ikeda_eddy_speed_factor(double speed, double omega, double length) {
   if (speed <= 0.0) return 1.0;
-  // roll-damping.md §5.3
+  // docs/theory/roll-damping.md §5.1
   const double k = kEddySpeedConstant * omega * length / speed;
   return k * k / (1.0 + k * k);
 }

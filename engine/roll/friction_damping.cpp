@@ -12,7 +12,7 @@ constexpr double kKatoReynoldsFactor = 0.512;
 // Kato (1957): Blasius' laminar flat-plate coefficient, C_f = 1.328 Rn^-1/2.
 constexpr double kKatoLaminarCoefficient = 1.328;
 // Kato (1958): turbulent addition 0.014 Rn^-0.114 (Ikeda's 0.787 x 0.00814 = 0.006406 equals
-// (4/3pi) 0.014 / 0.512^0.114 = 0.006413; docs/theory/roll-damping.md §Friction).
+// (4/3pi) 0.014 / 0.512^0.114 = 0.006413; docs/theory/roll-damping.md §4).
 constexpr double kKatoTurbulentCoefficient = 0.014;
 constexpr double kKatoTurbulentExponent = -0.114;
 // Kato (1958) wetted surface, S_f = L (1.7 d + C_B B), and radius r_f constants.
@@ -29,12 +29,12 @@ constexpr double kIkedaFrictionSpeedSlope = 4.1;
 }  // namespace
 
 double kato_wetted_surface(double length, double beam, double draft, double block_coefficient) {
-  // roll-damping.md §4
+  // docs/theory/roll-damping.md §4
   return length * (kKatoSurfaceDraftFactor * draft + block_coefficient * beam);
 }
 
 double kato_friction_radius(const FrictionParticulars& p) {
-  // roll-damping.md §4, OG positive down
+  // docs/theory/roll-damping.md §4, OG positive down
   return ((kKatoRadiusBase + kKatoRadiusBlock * p.block_coefficient) * p.wetted_surface / p.length -
           2.0 * p.og) /
          kPi;
@@ -42,7 +42,7 @@ double kato_friction_radius(const FrictionParticulars& p) {
 
 double kato_friction_coefficient(double radius, double omega, double amplitude, double viscosity,
                                  FlowRegime flow) {
-  // roll-damping.md §4
+  // docs/theory/roll-damping.md §4
   const double reynolds = kKatoReynoldsFactor * radius * radius * amplitude * amplitude * omega / viscosity;
   double cf = kKatoLaminarCoefficient / std::sqrt(reynolds);
   if (flow == FlowRegime::turbulent)
@@ -53,7 +53,7 @@ double kato_friction_coefficient(double radius, double omega, double amplitude, 
 double kato_friction_damping(double area, double radius, double omega, double amplitude, double viscosity,
                              FlowRegime flow, double density) {
   if (area <= 0.0 || radius <= 0.0 || omega <= 0.0) return 0.0;
-  // roll-damping.md §4 with C_f phi_a written out, so that phi_a -> 0 gives the laminar limit:
+  // docs/theory/roll-damping.md §4 with C_f phi_a written out, so that phi_a -> 0 gives the laminar limit:
   // phi_a Rn^-1/2 = Rn1^-1/2 and phi_a Rn^-0.114 = phi_a^0.772 Rn1^-0.114, Rn1 = Rn / phi_a^2.
   const double reynolds_per_amplitude2 = kKatoReynoldsFactor * radius * radius * omega / viscosity;
   double cf_times_amplitude = kKatoLaminarCoefficient / std::sqrt(reynolds_per_amplitude2);
@@ -67,14 +67,14 @@ double kato_friction_damping(double area, double radius, double omega, double am
 double ikeda_friction_damping(double area, double radius, double omega, double amplitude, double viscosity,
                               double density) {
   if (area <= 0.0 || radius <= 0.0 || omega <= 0.0) return 0.0;
-  // roll-damping.md §5.1
+  // docs/theory/roll-damping.md §4
   const double turbulence = radius * radius * amplitude * amplitude * omega / viscosity;
   return kIkedaFrictionFactor * density * area * radius * radius * std::sqrt(omega * viscosity) *
          (1.0 + kIkedaTurbulentFactor * std::pow(turbulence, kIkedaTurbulentExponent));
 }
 
 double ikeda_friction_speed_factor(double speed, double omega, double length) {
-  // roll-damping.md §5.1
+  // docs/theory/roll-damping.md §4
   return 1.0 + kIkedaFrictionSpeedSlope * speed / (omega * length);
 }
 

@@ -31,7 +31,7 @@ double ikeda_hull_lift_damping(const LiftParticulars& p, double speed, double de
   const double l0 = kAttackLever * p.draft, lr = kLiftCentreLever * p.draft;
   const double kn = 2.0 * std::numbers::pi * p.draft / p.length +
                     ikeda_lift_kappa(p.midship_coefficient) * (kBeamSlope * p.beam / p.length - kBeamOffset);
-  // roll-damping.md §5.4
+  // docs/theory/roll-damping.md §7
   return 0.5 * density * p.length * p.draft * speed * kn * l0 * lr *
          (1.0 - kLinearLeverTerm * p.og / lr + kQuadraticLeverTerm * p.og * p.og / (l0 * lr));
 }

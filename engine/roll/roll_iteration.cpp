@@ -26,7 +26,7 @@ struct RootResult {
 };
 
 // Solves g(x) = f(x) - x = 0 on [0, upper] for a non-increasing f >= 0, from the estimate x0
-// (roll-damping.md §11). g falls with slope <= -1, so the root is unique and |g(x)| < tolerance
+// (docs/theory/roll-damping.md §11). g falls with slope <= -1, so the root is unique and |g(x)| < tolerance
 // puts both x and f(x) within `tolerance` of it. The bracket [lo, hi] (g(lo) > 0 > g(hi)) is
 // formed from x0 by fixed-point steps, each of which lands on the far side of the root, capped
 // at `upper` so that f is never evaluated above it; the Illinois variant of regula falsi then

@@ -18,11 +18,11 @@ enum class RollLinearisation {
 };
 
 // |computed maximum - estimate| < 0.01 deg: the converged maximum is then within 0.01 deg of the fixed
-// point (roll-damping.md §11), so per-frequency RAOs are smooth. SMP stops at one degree (Set 31), which
+// point (docs/theory/roll-damping.md §11), so per-frequency RAOs are smooth. SMP stops at one degree (Set 31), which
 // leaves the damping anywhere in a +-1 deg band; `roll_tolerance_deg = 1` restores that rule.
 inline constexpr double kRollToleranceRad = 0.01 * M_PI / 180.0;
 inline constexpr int kRollMaxIterations = 50;
-// The largest roll amplitude at which the viscous damping is evaluated (roll-damping.md §11): an
+// The largest roll amplitude at which the viscous damping is evaluated (docs/theory/roll-damping.md §11): an
 // engineering bound, not a published range. Ikeda's components assume the upright wetted section
 // with its bilge (and keel) submerged, which ship-like sections lose towards 45 deg; on the frigate
 // of tests/data/frigate-150 the computed maximum f(phi) stops falling near 50 deg, where the
@@ -40,7 +40,7 @@ struct RollIterationOptions {
 // The amplitude-independent case (potential damping only, or model `none`) solves once.
 // The iteration brackets the fixed point phi = f(phi) of the maximum actual roll amplitude f, which
 // falls as the damping grows, within [0, upper_bound], and closes the bracket by the Illinois
-// variant of regula falsi (roll-damping.md §11); the maximum between grid wavelengths comes from a
+// variant of regula falsi (docs/theory/roll-damping.md §11); the maximum between grid wavelengths comes from a
 // parabola, in the wave frequency, through the largest point and its neighbours. A fixed point
 // above the bound, or a budget spent without convergence, gives converged = false and a warning
 // that says which; the states are then left at the last evaluation.

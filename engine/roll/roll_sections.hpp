@@ -1,6 +1,6 @@
 #pragma once
 // The per-strip section particulars the viscous roll-damping models use, taken from the hull
-// offsets and the roll-damping inputs (docs/theory/roll-damping.md §Section data).
+// offsets and the roll-damping inputs (docs/theory/roll-damping.md §3).
 #include <cstddef>
 #include <vector>
 

@@ -60,7 +60,7 @@ class ViscousRollDampingModel {
 
   RollDampingInput input_;
   std::vector<RollSection> sections_;
-  double og_ = 0.0;  // m, positive down (roll-damping.md §1)
+  double og_ = 0.0;  // m, positive down (docs/theory/roll-damping.md §1)
   double density_ = 0.0;
   double lpp_ = 0.0;
   double beam_ = 0.0;

@@ -19,7 +19,7 @@ double ikeda_wave_speed_factor(double omega, double speed, double draft, double 
   const double decay = std::exp(-2.0 * xi);
   const double a1 = 1.0 + std::pow(xi, -1.2) * decay;
   const double a2 = 0.5 + decay / xi;
-  // roll-damping.md §5.2
+  // docs/theory/roll-damping.md §8
   return 0.5 * ((a2 + 1.0) + (a2 - 1.0) * std::tanh(kSwitchSlope * (tau - kSwitchSpeed)) +
                 (2.0 * a1 - a2 - 1.0) * std::exp(-kPeakWidth * (tau - kPeakSpeed) * (tau - kPeakSpeed)));
 }

@@ -143,7 +143,7 @@ void finish_solution(SectionSolution& s, Eigen::MatrixXcd& a_sym, Eigen::MatrixX
   const auto panel = [&](Eigen::Index j) -> const Panel& {
     return j < nh ? s.panels[static_cast<std::size_t>(j)] : s.lid[static_cast<std::size_t>(j - nh)];
   };
-  // Right-hand sides: n_k on the hull, zero normal velocity on the lid (frank-close-fit.md §6).
+  // Right-hand sides: n_k on the hull, zero normal velocity on the lid (docs/theory/frank-close-fit.md §6).
   Eigen::VectorXcd rhs_heave = Eigen::VectorXcd::Zero(n);
   Eigen::MatrixXcd rhs_anti = Eigen::MatrixXcd::Zero(n, 2);
   for (Eigen::Index i = 0; i < nh; ++i) {
@@ -170,7 +170,7 @@ void finish_solution(SectionSolution& s, Eigen::MatrixXcd& a_sym, Eigen::MatrixX
                            std::to_string(omega));
   }
 
-  // frank-close-fit.md §5: rho int_C psi_k n_j dl = -a_jk + (i/omega) b_jk, both halves counted.
+  // docs/theory/frank-close-fit.md §5: rho int_C psi_k n_j dl = -a_jk + (i/omega) b_jk, both halves counted.
   cd i33 = 0.0, i22 = 0.0, i44 = 0.0, i24 = 0.0, i42 = 0.0;
   for (Eigen::Index i = 0; i < nh; ++i) {
     const Panel& p = s.panels[static_cast<std::size_t>(i)];
@@ -226,7 +226,7 @@ SectionSolution solve_reference(const HalfContour& contour, SectionKind kind, do
     return j < nh ? s.panels[static_cast<std::size_t>(j)] : s.lid[static_cast<std::size_t>(j - nh)];
   };
 
-  // frank-close-fit.md §4: normal-velocity influence A (collocation at midpoints, self term 1/2)
+  // docs/theory/frank-close-fit.md §4: normal-velocity influence A (collocation at midpoints, self term 1/2)
   // and potential influence P for the symmetric (eps = +1) and antisymmetric (eps = -1) systems.
   Workspace& ws = workspace();
   Eigen::MatrixXcd& a_sym = ws.a_sym;
@@ -327,7 +327,7 @@ CloseFitSection::CloseFitSection(const HalfContour& contour, SectionKind kind, d
     extra_mirrored_.push_back(make_field(mirror(x)));
   }
 
-  // Rankine part ln r1 - ln r3 of every panel pair (frank-close-fit.md §4), the same for all frequencies.
+  // Rankine part ln r1 - ln r3 of every panel pair (docs/theory/frank-close-fit.md §4), the same for all frequencies.
   const Eigen::Index ni = static_cast<Eigen::Index>(n);
   rankine_a_sym_.resize(ni, ni), rankine_a_anti_.resize(ni, ni);
   rankine_p_sym_.resize(static_cast<Eigen::Index>(nh), ni), rankine_p_anti_.resize(static_cast<Eigen::Index>(nh), ni);

@@ -1,6 +1,6 @@
 #pragma once
 // Frank close-fit solver for the 2-D radiation problems of one section: heave (symmetric), sway
-// and roll (antisymmetric, one factorisation, two right-hand sides) (frank-close-fit.md §4-§6).
+// and roll (antisymmetric, one factorisation, two right-hand sides) (docs/theory/frank-close-fit.md §4-§6).
 #include <Eigen/Core>
 #include <array>
 #include <complex>
@@ -47,7 +47,7 @@ struct CloseFitOptions {
   // lid: interior lid; none and interpolate: no lid (interpolate is applied by the SectionTable).
   IrregularFrequencyMode irregular = IrregularFrequencyMode::lid;
   LidOptions lid;
-  int gauss_points = 4;  // per sub-panel for the bounded wave remainder (frank-close-fit.md §4)
+  int gauss_points = 4;  // per sub-panel for the bounded wave remainder (docs/theory/frank-close-fit.md §4)
 };
 
 // Number of panels per offset segment that `options` gives for `contour`.
@@ -68,7 +68,7 @@ struct SectionSolution {
   std::vector<Panel> panels;  // starboard hull panels (the port half is the mirror image)
   std::vector<Panel> lid;     // interior lid panels, empty without a lid
   double lid_depth = 0.0;     // m; 0 without a lid
-  // psi_k at the hull panel midpoints (per unit velocity, frank-close-fit.md §5); port values are
+  // psi_k at the hull panel midpoints (per unit velocity, docs/theory/frank-close-fit.md §5); port values are
   // psi_k(M m) = eps psi_k(m), eps = +1 heave, -1 sway and roll.
   Eigen::VectorXcd psi_sway, psi_heave, psi_roll;
   // Source strengths on hull panels followed by lid panels.
@@ -93,7 +93,7 @@ struct SectionSolution {
 
 // One section's solver: the panels, the lid, the Rankine (ln r1 - ln r3) influence of every panel
 // pair and the frequency-independent geometry of the wave term, computed once; solve() then costs
-// the wave term in Frank's closed form and two LU factorisations (docs/theory/frank-close-fit.md §7).
+// the wave term in Frank's closed form and two LU factorisations (docs/theory/frank-close-fit.md §8).
 // The lid is fixed by options.lid (depth, or omega_max > 0). `extra_points` are points (in the
 // fluid or on the contour, e.g. the offsets) where solve() also returns the potentials.
 class CloseFitSection {

@@ -14,8 +14,8 @@
 namespace seasweep::engine {
 namespace {
 
-// Region boundaries of frank-close-fit.md §3.
-// Rule 1 of §3 widened: the continued fraction needs 100-2000 iterations for |w| < 6 and near the
+// Region boundaries of docs/theory/frank-close-fit.md §3.
+// The rule of docs/theory/frank-close-fit.md §3 widened: the continued fraction needs 100-2000 iterations for |w| < 6 and near the
 // negative axis (measured), while the series loses at most e^{|w| + Re w} to cancellation, which
 // these regions keep below about 400 (relative error < 1e-13).
 constexpr double kSeriesRadius = 6.0;         // series everywhere inside |w| < 6

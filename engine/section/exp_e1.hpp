@@ -1,5 +1,5 @@
 #pragma once
-// e^w E1(w), the kernel of the deep-water pulsating source (frank-close-fit.md §3).
+// e^w E1(w), the kernel of the deep-water pulsating source (docs/theory/frank-close-fit.md §3).
 #include <complex>
 
 namespace seasweep::engine {
@@ -15,7 +15,7 @@ std::complex<double> exp_e1(std::complex<double> w);
 std::complex<double> exp_e1(std::complex<double> w, std::complex<double> exp_w);
 
 // Fast e^w E1(w) for the Green function's range, the closed second quadrant Re w <= 0, Im w >= 0
-// (w = -V + iX, frank-close-fit.md §2; the cut Im w = 0 is taken from above). Relative accuracy
+// (w = -V + iX, docs/theory/frank-close-fit.md §2; the cut Im w = 0 is taken from above). Relative accuracy
 // <= 1e-12 against exp_e1 (tests/unit/section/exp_e1_test.cpp; docs/theory/frank-close-fit.md §3).
 // |w| < 0.5: power series; 0.5 <= |w|_max < 256: Taylor expansion about the nearest node of a
 // table of exp_e1 values (the Taylor coefficients follow from one stored value by a recurrence);

@@ -13,7 +13,7 @@ namespace {
 using cd = std::complex<double>;
 constexpr double kPi = std::numbers::pi;
 // The remainder varies on the scale 1/K; four Gauss points per sub-panel of K*length <= 1 keep the
-// quadrature error below 1e-6 (4 and 8 points agree to 4 digits, frank-close-fit.md §4).
+// quadrature error below 1e-6 (4 and 8 points agree to 4 digits, docs/theory/frank-close-fit.md §4).
 constexpr double kMaxWavePhasePerSubpanel = 1.0;
 constexpr int kMaxSubpanels = 64;
 // Beyond this many panel lengths from the image point the remainder is a smooth function along
@@ -108,7 +108,7 @@ GaussRule gauss_legendre(int points) {
 }
 
 std::complex<double> green_function(double k, Point2 p, Point2 q) {
-  // frank-close-fit.md §2, boxed form: G = ln r1 - ln r3 - 2 Re F + W.
+  // docs/theory/frank-close-fit.md §2, boxed form: G = ln r1 - ln r3 - 2 Re F + W.
   const RemainderPieces w = remainder_pieces(k, p, q);
   const double r1 = std::hypot(p.y - q.y, p.z - q.z);
   return std::log(r1) - w.log_r3 - 2.0 * w.re_f + w.wave;

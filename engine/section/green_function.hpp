@@ -1,6 +1,6 @@
 #pragma once
 // Deep-water pulsating-source Green function in E1 form and its integrals over straight panels
-// (frank-close-fit.md §2 and §4). Time factor e^{i omega t}, z up, source normalisation G ~ ln r.
+// (docs/theory/frank-close-fit.md §2 and §4). Time factor e^{i omega t}, z up, source normalisation G ~ ln r.
 #include <complex>
 #include <vector>
 
@@ -17,11 +17,11 @@ struct GaussRule {
 GaussRule gauss_legendre(int points);
 
 // G(p; q) = ln(r1/r3) - 2 Re[e^{-Z} E1(-Z)] + 2 pi i e^{-conj Z}, Z = V - iX, with X = K|y-eta|,
-// V = -K(z+zeta) (frank-close-fit.md §2, boxed form). K = omega^2/g > 0, source q below z = 0.
+// V = -K(z+zeta) (docs/theory/frank-close-fit.md §2, boxed form). K = omega^2/g > 0, source q below z = 0.
 std::complex<double> green_function(double wavenumber, Point2 field, Point2 source);
 
 // The bounded remainder R = G - ln r1 - ln r3 = 2 ln K - 2 H(Z) + 2 pi i e^{-conj Z} and its
-// gradient with respect to the field point (frank-close-fit.md §2; the 1/Z terms of the
+// gradient with respect to the field point (docs/theory/frank-close-fit.md §2; the 1/Z terms of the
 // gradient cancel against the gradient of -2 ln r3 exactly).
 struct WaveRemainder {
   std::complex<double> value;
@@ -30,7 +30,7 @@ struct WaveRemainder {
 };
 WaveRemainder wave_remainder(double wavenumber, Point2 field, Point2 source);
 
-// Integral over the panel of ln|p - q| ds and its gradient with respect to p (frank-close-fit.md §4).
+// Integral over the panel of ln|p - q| ds and its gradient with respect to p (docs/theory/frank-close-fit.md §4).
 // With `principal_value` the normal component of the gradient (the +-pi jump on the panel) is
 // left out; it is used for the self term, where the jump is the 1/2 sigma of the matrix diagonal.
 struct LogIntegral {
@@ -56,10 +56,10 @@ std::complex<double> source_panel_potential(const Panel& panel, Point2 field, do
                                             const GaussRule& rule);
 
 // Far-field integral of the panel, int e^{K zeta} e^{i K eta} ds (exact for a straight panel);
-// the mirror panel gives the complex conjugate of the eta phase (frank-close-fit.md §5).
+// the mirror panel gives the complex conjugate of the eta phase (docs/theory/frank-close-fit.md §5).
 std::complex<double> far_field_integral(const Panel& panel, double wavenumber, double eta_sign);
 
-// --- Frank's closed-form integrals of the wave part (docs/theory/frank-close-fit.md §7) ---
+// --- Frank's closed-form integrals of the wave part (docs/theory/frank-close-fit.md §8) ---
 // Along a straight piece of source panel on which sgn(y - eta) = sigma is constant,
 // w = -Z = -V + iX is linear in arc length with dw/ds = c_w = K (t_z - i sigma t_y), |c_w| = K, and
 // with g(w) = e^w E1(w) + ln w + gamma (g' = e^w E1(w), exp_e1_parts):
@@ -81,7 +81,7 @@ std::complex<double> exponential_segment(std::complex<double> c_w, double length
 
 // Adds the integral over one piece (ends e0 -> e1, sign sigma, inv_c_w = 1/c_w, segment =
 // exponential_segment(c_w, L)) of G_w = -2 Re F + 2 pi i e^{-conj Z} and its gradient
-// (-2K Re(F + 1/Z) + K W, 2 K sigma Im(F + 1/Z) - i K sigma W; frank-close-fit.md §2).
+// (-2K Re(F + 1/Z) + K W, 2 K sigma Im(F + 1/Z) - i K sigma W; docs/theory/frank-close-fit.md §2).
 void add_wave_piece(SourceIntegral& out, const WaveEnd& e0, const WaveEnd& e1, std::complex<double> inv_c_w,
                     std::complex<double> segment, double sigma, double wavenumber, bool value_only = false);
 

@@ -110,7 +110,7 @@ std::vector<Panel> hull_panels(const HalfContour& contour, SectionKind kind, int
   contour_particulars(contour, kind);
   const double tol = kRelativeGeometryTolerance * contour_scale(contour);
   // Clockwise traversal (the manual's order) has the fluid on the left of the tangent rotated
-  // by +90 degrees: n = (-t_z, t_y); counter-clockwise order flips it (frank-close-fit.md §4).
+  // by +90 degrees: n = (-t_z, t_y); counter-clockwise order flips it (docs/theory/frank-close-fit.md §4).
   const double orientation = closed_signed_area(contour, kind) < 0.0 ? 1.0 : -1.0;
   std::vector<Panel> panels;
   panels.reserve((contour.size() - 1) * static_cast<std::size_t>(panels_per_segment));

@@ -1,6 +1,6 @@
 #pragma once
 // Straight source panels of the close-fit method: the refined hull contour and the interior lid
-// (frank-close-fit.md §4 and §6).
+// (docs/theory/frank-close-fit.md §4 and §6).
 #include <vector>
 
 #include "engine/hull/geometry.hpp"
@@ -9,7 +9,7 @@ namespace seasweep::engine {
 
 // One straight panel from `start` to `end`. `normal` is the unit normal on the side where the
 // panel's boundary condition is imposed: out of the body into the fluid for hull panels,
-// (0, -1) for lid panels (frank-close-fit.md §6, remedy 2).
+// (0, -1) for lid panels (docs/theory/frank-close-fit.md §6.3).
 struct Panel {
   Point2 start;
   Point2 end;

@@ -12,7 +12,7 @@ std::vector<double> pchip_slopes(const std::vector<double>& x, const std::vector
 
 // Slopes of the parabola through each node and its two neighbours (one-sided three-point formula at
 // the ends): third-order accurate for smooth data, also at extrema, where the shape-preserving slopes
-// drop to second order; not shape-preserving (frank-close-fit.md §7).
+// drop to second order; not shape-preserving (docs/validation-section.md §3).
 std::vector<double> parabolic_slopes(const std::vector<double>& x, const std::vector<double>& y);
 
 // Interval index i with x[i] <= t <= x[i+1] (clamped to the first and last interval).

@@ -3,7 +3,7 @@
 namespace seasweep::engine {
 
 SectionCoefficients shift_roll_axis(const SectionCoefficients& c, double z) {
-  // frank-close-fit.md §5: n4' = n4 + z n2 for roll about (0, z).
+  // docs/theory/frank-close-fit.md §5: n4' = n4 + z n2 for roll about (0, z).
   SectionCoefficients out = c;
   out.a24 = c.a24 + z * c.a22;
   out.a42 = c.a42 + z * c.a22;

@@ -120,7 +120,7 @@ SectionState SectionTable::at(std::size_t section, double omega) const {
   const std::size_t nf = omegas_.size();
   Eigen::RowVectorXd row;
   if (u < log_omegas_.front()) {
-    // Below the grid: the omega -> 0 forms of frank-close-fit.md §7, through the lowest grid frequency
+    // Below the grid: the omega -> 0 forms of docs/theory/frank-close-fit.md §9, through the lowest grid frequency
     // (and the next one for the two-parameter forms: their local slope, which at Kb = 0.002 is closer
     // to the solves below than the leading-order slope -2 rho B^2 / pi, whose correction is O(1/ln K)).
     const double w0 = omegas_[0], w1 = omegas_[1], r = omega / w0;
@@ -228,7 +228,7 @@ SectionTable SectionTableBuilder::assemble(std::vector<SectionCell> cells) const
       section.values.row(static_cast<Eigen::Index>(f)) = pack(section.cells[f], columns);
     section.interpolated.assign(nf, false);
 
-    // SMP's remedy (frank-close-fit.md §6, remedy 1): drop the grid points inside each irregular
+    // SMP's remedy (docs/theory/frank-close-fit.md §6.2): drop the grid points inside each irregular
     // band of the right symmetry and interpolate those columns from the regular neighbours.
     const ContourParticulars particulars = contour_particulars(input_.contours[s], input_.kinds[s]);
     if (input_.options.irregular == IrregularFrequencyMode::interpolate &&

@@ -18,7 +18,7 @@ struct SeaState {
 // int_0^inf 5 x^-5 exp(-5/4 x^-4) gamma^r(x) dx: the JONSWAP normalisation that makes m0 = Hs^2/16.
 double jonswap_normalisation(double gamma);
 
-// S(omega) in m^2 s/rad (operability.md §1). omega <= 0 gives 0.
+// S(omega) in m^2 s/rad (docs/theory/operability.md §1). omega <= 0 gives 0.
 double wave_spectrum(const SeaState& sea, double omega);
 
 // The store's frequencies (ascending, any order in) plus a uniform grid of step omega_p / 400

@@ -40,7 +40,7 @@ double sectional_damping_power(const SectionalDampingInput& in,
     const StripSpan& span = in.spans[s];
     sum += in.b33[s] * squared_integral(velocity[s], span, in.kappa);
     // V int (da33/dx) |v|^2 dx: a33 rises by a33[s] at the strip's forward end and falls by it at
-    // its aft end, except at a transom, where the flow separates (added-resistance.md §2).
+    // its aft end, except at a transom, where the flow separates (docs/theory/added-resistance.md §2).
     sum += in.speed * in.a33[s] * std::norm(velocity_at(velocity[s], in.kappa, span.x_begin));
     if (!(in.transom_strip && *in.transom_strip == s)) {
       sum -= in.speed * in.a33[s] * std::norm(velocity_at(velocity[s], in.kappa, span.x_end));

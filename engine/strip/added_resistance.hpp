@@ -13,7 +13,7 @@
 namespace seasweep::engine {
 
 // The vertical velocity of the water relative to a strip, per unit wave amplitude, program frame:
-// v(x) = wave exp(-i kappa x) + constant + slope x (added-resistance.md §2).
+// v(x) = wave exp(-i kappa x) + constant + slope x (docs/theory/added-resistance.md §2).
 struct StripRelativeVelocity {
   std::complex<double> wave, constant, slope;
 };
@@ -51,7 +51,7 @@ struct AddedResistance {
   double radiated_power = 0.0;  // mean power radiated by the relative motion, W/m^2 per zeta_a^2
 };
 
-// Gerritsma & Beukelman: R_aw = -k cos(mu) / (2 omega_e) int b33* |v|^2 dx (added-resistance.md §3),
+// Gerritsma & Beukelman: R_aw = -k cos(mu) / (2 omega_e) int b33* |v|^2 dx (docs/theory/added-resistance.md §3),
 // for head to beam seas (90 <= mu <= 270 deg). NaN (all three fields) where the wavelength was not
 // computed, its motions are NaN, or the heading is outside the method's range (following to
 // quartering seas). Needs state.eta solved (solve_vertical).

@@ -81,7 +81,7 @@ struct ConditionResult {
 
   // Optional (SolveOptions::coefficients): the equations of motion per wavelength in SI units,
   // program frame, about the origin, so that [-omega_e^2 (M + A) + i omega_e (B + B44v) + C] eta = F
-  // (strip-theory-stf.md §2), B44v the linearised viscous roll damping of the wavelength (it depends
+  // (docs/theory/strip-theory.md §2), B44v the linearised viscous roll damping of the wavelength (it depends
   // on the frequency). Row i is the force of mode i, column j the motion of mode j. A and B include
   // the speed and transom terms and the surge added mass; B is potential damping only.
   std::vector<double> added_mass;                  // [(w * 6 + i) * 6 + j]

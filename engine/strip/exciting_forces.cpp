@@ -30,7 +30,7 @@ SectionalFroudeKrylov froude_krylov_section(const std::vector<Panel>& panels, do
       f.heave += 2.0 * p.normal.z * c * decay * dl;
       f.sway += cd(0.0, -2.0) * p.normal.y * s * decay * dl;
       f.roll += cd(0.0, -2.0) * n4 * s * decay * dl;
-      // Gauss's theorem with F = cos(k_y y) (e^{kz} - 1)/k, which vanishes on the waterline (strip-theory-stf.md §7).
+      // Gauss's theorem with F = cos(k_y y) (e^{kz} - 1)/k, which vanishes on the waterline (docs/theory/strip-theory.md §7).
       const double f_z = k > 0.0 ? std::expm1(k * z) / k : z;
       f.area_weight += 2.0 * c * f_z * p.normal.z * dl;
       // Likewise with F = z^2 (e^{kz}(kz - 1) + 1)/(kz)^2, whose z-derivative is z e^{kz}.
@@ -85,7 +85,7 @@ WaveExcitation wave_excitation(const WaveExcitationInput& in) {
     const cd fk_mode[5] = {cd(0.0, wave.kx) * rho_g * fk.area_weight, -rho_g * fk.sway, -rho_g * fk.heave, -rho_g * fk.roll, 0.0};
     // The pitch moment z n1 of the surge pressure, i k_x rho g int z p_I dV (Gauss's theorem, as for
     // F1), a model switch (docs/theory/model-switches.md): STF70 eq. 19 leaves it out; with it the
-    // surge-pitch inertia M15 = M zG does not break wave following in long waves (strip-theory.md).
+    // surge-pitch inertia M15 = M zG does not break wave following in long waves (docs/theory/strip-theory.md).
     const cd fk_pitch_surge =
         in.surge_pressure_pitch_moment ? cd(0.0, wave.kx) * rho_g * fk.area_height_weight : cd(0.0);
     const cd d_mode[5] = {0.0, diffraction_scale * d_sway, diffraction_scale * d_heave, diffraction_scale * d_roll, 0.0};
@@ -97,7 +97,7 @@ WaveExcitation wave_excitation(const WaveExcitationInput& in) {
       out.froude_krylov(j) += fk_mode[jj - 1] * lever_integral;
       if (j == 4) out.froude_krylov(j) += fk_pitch_surge * e.e0;
       if (j == 0) continue;
-      // F^D_j = int w_j D_J dx - W_x int w_j' D_J/(i omega) dx + |W_x| [w_j D_J/(i omega)]_{x_A} (strip-theory-stf.md §4)
+      // F^D_j = int w_j D_J dx - W_x int w_j' D_J/(i omega) dx + |W_x| [w_j D_J/(i omega)]_{x_A} (docs/theory/strip-theory.md §4)
       out.diffraction(j) += d_mode[jj - 1] * (lever_integral - in.inflow_speed * w.c1 * e.e0 / iw);
       if (in.transom_strip && *in.transom_strip == s) transom_d[j] = d_mode[jj - 1];
     }

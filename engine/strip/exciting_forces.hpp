@@ -1,6 +1,6 @@
 #pragma once
 // Wave exciting forces of strip theory: Froude-Krylov and the STF diffraction approximation,
-// with the speed and end terms (strip-theory-stf.md §4), and the Froude-Krylov surge force (§7).
+// with the speed and end terms (docs/theory/strip-theory.md §4), and the Froude-Krylov surge force (§7).
 #include <complex>
 #include <optional>
 #include <vector>
@@ -54,7 +54,7 @@ struct WaveExcitation {
 WaveExcitation wave_excitation(const WaveExcitationInput& input);
 
 // The quadrature the excitation uses, shared with the sectional loads so that they integrate to
-// the very forces of the equations of motion (sea-loads.md §5): two-point Gauss-Legendre per panel.
+// the very forces of the equations of motion (docs/theory/sea-loads.md §5): two-point Gauss-Legendre per panel.
 inline constexpr double kPanelGaussNode = 0.57735026918962576451;
 
 // (e^u (u - 1) + 1) / u^2 = sum_{m>=2} (m-1) u^(m-2) / m!, the z-antiderivative kernel of z e^{kz}

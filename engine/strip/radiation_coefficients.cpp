@@ -13,7 +13,7 @@ struct Linear {
   cd at(double x) const { return c0 + c1 * x; }
 };
 
-// Which 2-D problem a mode uses: J(2) = J(6) = 2, J(3) = J(5) = 3, J(4) = 4 (strip-theory-stf.md §3).
+// Which 2-D problem a mode uses: J(2) = J(6) = 2, J(3) = J(5) = 3, J(4) = 4 (docs/theory/strip-theory.md §3).
 constexpr int kSectionMode[6] = {0, 2, 3, 4, 3, 2};
 
 // Pi_JK = -i omega a_JK - b_JK; a24 is the sway force due to roll, a42 the roll moment due to sway.

@@ -1,6 +1,6 @@
 #pragma once
 // Speed-dependent added mass and damping of Salvesen, Tuck & Faltinsen (1970), from the one
-// general formula of strip-theory-stf.md §3, which holds in either frame.
+// general formula of docs/theory/strip-theory.md §3, which holds in either frame.
 #include <complex>
 #include <optional>
 #include <vector>
@@ -27,7 +27,7 @@ struct StripRadiationInput {
 };
 
 // T_jk = omega^2 A_jk - i omega B_jk for modes 2..6 (indices 1..5; row and column 0, surge, are
-// zero): strip-theory-stf.md §3,
+// zero): docs/theory/strip-theory.md §3,
 //   T_jk = i w int w_j p_k Pi dx - W_x int w_j' p_k Pi dx + |W_x| [w_j p_k Pi]_{x_A},
 // with Pi_JK = -i w a_JK - b_JK, w = (1, 1, 1, -x, x), p = (1, 1, 1, -x - W_x/(i w), x + W_x/(i w)).
 Matrix6cd radiation_matrix(const StripRadiationInput& input);

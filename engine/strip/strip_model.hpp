@@ -19,16 +19,16 @@ struct StripModel {
   Hydrostatics hydrostatics;
   MassProperties mass;
   std::vector<StripSpan> spans;  // program frame (x aft of the origin), one per interior station
-  Matrix6d mass_matrix = Matrix6d::Zero();  // strip-theory-stf.md §6, about the origin
-  Matrix6d restoring = Matrix6d::Zero();    // §5; the V (zB - zG) term of C55 per options
-  double surge_added_mass = 0.0;            // §7, Soding's formula
+  Matrix6d mass_matrix = Matrix6d::Zero();  // docs/theory/strip-theory.md §6, about the origin
+  Matrix6d restoring = Matrix6d::Zero();    // docs/theory/strip-theory.md §5; V (zB - zG) in C55 per options
+  double surge_added_mass = 0.0;            // docs/theory/strip-theory.md §7, Soding's formula
   // IEND = 1: the strip of section IXAST carries the transom end terms at its aft end x_A.
   std::optional<std::size_t> transom_strip;
   double transom_x = 0.0;
 };
 
 // Soding's empirical surge added mass A11 = M / (pi sqrt(rho L^3 / M) - 14) (pdstrip
-// documentation eq. 54, strip-theory-stf.md §7). Throws ModelError where the denominator is not
+// documentation eq. 54, docs/theory/strip-theory.md §7). Throws ModelError where the denominator is not
 // positive (a ship far fuller than the formula was fitted to).
 double soding_surge_added_mass(double mass, double density, double lpp);
 

@@ -76,10 +76,10 @@ std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const
     IncidentWave& wave = st.wave;
     wave.wavenumber = 2.0 * M_PI / (ratios[w] * model.lpp);
     wave.wave_frequency = std::sqrt(g * wave.wavenumber);
-    // P-frame: the wave-number vector is -k (cos mu, sin mu) (strip-theory-stf.md §1).
+    // P-frame: the wave-number vector is -k (cos mu, sin mu) (docs/theory/strip-theory.md §1).
     wave.kx = -wave.wavenumber * cos_mu;
     wave.ky = -wave.wavenumber * sin_mu;
-    // omega_e = omega_0 - omega_0^2 V cos(mu) / g (conventions.md).
+    // omega_e = omega_0 - omega_0^2 V cos(mu) / g (docs/conventions.md).
     wave.encounter_frequency = wave.wave_frequency - wave.wavenumber * speed * cos_mu;
     st.eta.setConstant(cd(std::nan(""), std::nan("")));
 
@@ -108,10 +108,10 @@ std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const
       wave_sections[s] = {model.spans[s], &table.panels(s), &sec.psi_sway, &sec.psi_heave, &sec.psi_roll};
     }
     st.radiation = radiation_matrix({model.spans, coefficients, omega, speed, model.transom_strip, model.transom_x});
-    st.radiation(0, 0) = omega * omega * model.surge_added_mass;  // A11 (strip-theory-stf.md §7), B11 = 0
+    st.radiation(0, 0) = omega * omega * model.surge_added_mass;  // A11 (docs/theory/strip-theory.md §7), B11 = 0
     st.excitation = wave_excitation({wave_sections, wave, model.density, g, speed, model.transom_strip, model.transom_x,
                                      model.options.surge_pressure_pitch_moment});
-    // (-omega^2 M - T + C) eta = F (strip-theory-stf.md §2).
+    // (-omega^2 M - T + C) eta = F (docs/theory/strip-theory.md §2).
     st.equations = (-omega * omega * model.mass_matrix).cast<cd>() - st.radiation + model.restoring.cast<cd>();
   }
   return states;
@@ -129,7 +129,7 @@ void solve_lateral(WavelengthState& state, double viscous_roll_damping) {
 
 double roll_amplitude(const WavelengthState& state, double wave_slope) {
   // eta4 is per unit wave amplitude; per wave slope it is eta4 / k, and the actual amplitude is
-  // that times the slope pi / INWSTP (theory README, "The SMP roll iteration").
+  // that times the slope pi / INWSTP (docs/theory/README.md §3).
   return std::abs(state.eta(3)) / state.wave.wavenumber * wave_slope;
 }
 

@@ -51,7 +51,7 @@ std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const
                                                   const std::vector<double>& wavelength_ratios, const WavelengthOptions& options,
                                                   std::vector<std::string>& warnings);
 
-// Solves the surge-heave-pitch system (strip-theory-stf.md §2) into state.eta; throws NumericalError.
+// Solves the surge-heave-pitch system (docs/theory/strip-theory.md §2) into state.eta; throws NumericalError.
 void solve_vertical(WavelengthState& state);
 // Solves the sway-roll-yaw system with `viscous_roll_damping` (N m s) added to B44.
 void solve_lateral(WavelengthState& state, double viscous_roll_damping);

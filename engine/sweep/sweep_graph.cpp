@@ -118,7 +118,7 @@ SweepSummary run_sweep(const SweepPlan& plan, ResultSink& sink, const SweepContr
         const SectionTableBuilder builder = section_table_builder(ship, plan.section_options);
         const std::size_t nf = builder.frequency_count();
         std::vector<SectionCell> cells(builder.section_count() * nf);
-        // A stop cancels the table's remaining cells (each a few ms, validation-section.md), so a
+        // A stop cancels the table's remaining cells (each a few ms, docs/validation-section.md), so a
         // signal is honoured within about one cell; the hull then goes unprepared and its
         // conditions are skipped, never handed a partial table.
         oneapi::tbb::task_group_context table_context;

@@ -1,5 +1,5 @@
 #pragma once
-// The batch sweep as one oneTBB flow graph (architecture.md): per hull the section table is
+// The batch sweep as one oneTBB flow graph (docs/architecture.md): per hull the section table is
 // built as parallel (section x frequency) tasks, then the hull's conditions fan out to
 // solve_condition workers, and every result goes to one serial writer (a ResultSink).
 #include <atomic>

@@ -58,7 +58,7 @@ std::string complex_fields(int mode, cd x) {
   return b;
 }
 
-// WAMIT's length exponents (manual §3): A, B and C of mode pair (i, j) scale with ULEN^k,
+// WAMIT's length exponents (WAMIT manual §3): A, B and C of mode pair (i, j) scale with ULEN^k,
 // k = 3 (both translations), 4 (mixed), 5 (both rotations) for A and B, one less for C; forces
 // with ULEN^2, moments ULEN^3; rotational RAOs are per A/ULEN.
 int pair_rotations(int i, int j) { return (i >= 3 ? 1 : 0) + (j >= 3 ? 1 : 0); }

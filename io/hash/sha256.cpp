@@ -23,9 +23,9 @@ constexpr std::uint32_t rotr(std::uint32_t x, int n) { return (x >> n) | (x << (
 }  // namespace
 
 std::string sha256_hex(std::string_view data) {
-  // §5.3.3: initial hash value.
+  // FIPS 180-4 §5.3.3: initial hash value.
   std::array<std::uint32_t, 8> h = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
-  // §5.1.1: pad with 1, zeros and the 64-bit message length to a multiple of 512 bits.
+  // FIPS 180-4 §5.1.1: pad with 1, zeros and the 64-bit message length to a multiple of 512 bits.
   std::vector<unsigned char> m(data.begin(), data.end());
   const std::uint64_t bits = static_cast<std::uint64_t>(data.size()) * 8;
   m.push_back(0x80);
@@ -44,7 +44,7 @@ std::string sha256_hex(std::string_view data) {
       w[t] = w[t - 16] + s0 + w[t - 7] + s1;
     }
     std::uint32_t a = h[0], b = h[1], c = h[2], d = h[3], e = h[4], f = h[5], g = h[6], k = h[7];
-    for (int t = 0; t < 64; ++t) {  // §6.2.2
+    for (int t = 0; t < 64; ++t) {  // FIPS 180-4 §6.2.2
       const std::uint32_t t1 = k + (rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25)) + ((e & f) ^ (~e & g)) + kRound[t] + w[t];
       const std::uint32_t t2 = (rotr(a, 2) ^ rotr(a, 13) ^ rotr(a, 22)) + ((a & b) ^ (a & c) ^ (b & c));
       k = g;

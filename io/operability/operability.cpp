@@ -12,7 +12,7 @@ namespace seasweep::io {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
-// Ochi's threshold velocity 12 ft/s for a 520 ft ship, Froude-scaled: 0.093 sqrt(g Lpp) (operability.md §4).
+// Ochi's threshold velocity 12 ft/s for a 520 ft ship, Froude-scaled: 0.093 sqrt(g Lpp) (docs/theory/operability.md §4).
 constexpr double kOchiThresholdCoefficient = 0.093;
 
 double attribute(const HullInfo& hull, const std::string& name, const std::string& store_path) {
@@ -158,7 +158,7 @@ OperabilityResult evaluate_operability(const StoreReader& store, const std::stri
               const Criterion& k = criteria.criteria[c];
               const engine::ResponseMoments mom = engine::response_moments(transfers[c], request.seas[q], speed, g);
               CriterionValue v{0.0, false, mom.m0, mom.m2e};
-              // Up-crossings of the relative motion per hour: 3600 / (2 pi sqrt(m0 / m2)) (operability.md §4).
+              // Up-crossings of the relative motion per hour: 3600 / (2 pi sqrt(m0 / m2)) (docs/theory/operability.md §4).
               const double per_hour = 3600.0 / (2.0 * M_PI * std::sqrt(mom.m0 / mom.m2e));
               const double vth = k.threshold_velocity >= 0.0 ? k.threshold_velocity
                                                              : kOchiThresholdCoefficient * std::sqrt(g * lpp);

@@ -43,7 +43,7 @@ struct OperabilityResult {
 OperabilityResult evaluate_operability(const StoreReader& store, const std::string& store_path,
                                        const Criteria& criteria, const OperabilityRequest& request);
 
-// Ochi's probabilities (operability.md §4): slamming exp(-T^2/(2 m0r) - v^2/(2 m2r)) and deck
+// Ochi's probabilities (docs/theory/operability.md §4): slamming exp(-T^2/(2 m0r) - v^2/(2 m2r)) and deck
 // wetness exp(-f^2/(2 m0r)).
 double slamming_probability(double draft, double threshold_velocity, double m0r, double m2r);
 double deck_wetness_probability(double freeboard, double m0r);

@@ -19,7 +19,7 @@ namespace seasweep::io {
 
 // Bumped whenever a name, a dimension or a meaning changes (additions keep the version).
 inline constexpr std::int64_t kStoreSchemaVersion = 1;
-// Chunks stay at or below this size (store.md); a larger per-condition slab is split along its
+// Chunks stay at or below this size (docs/store-schema.md); a larger per-condition slab is split along its
 // first non-condition dimension, so a condition still never shares a chunk with another.
 inline constexpr std::size_t kMaxChunkBytes = 1u << 20;
 // Chunks smaller than this are stored without filters: deflate cannot shrink a few bytes.

@@ -1,5 +1,5 @@
 #pragma once
-// The hull's 2-D section coefficient table as the store's `sections` table (store.md:
+// The hull's 2-D section coefficient table as the store's `sections` table (docs/store-schema.md:
 // computed once per hull, stored so that downstream tools need not recompute it).
 #include "engine/condition/prepared_hull.hpp"
 #include "io/store/schema.hpp"

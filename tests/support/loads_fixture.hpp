@@ -118,7 +118,7 @@ inline std::vector<engine::WavelengthState> solved_states(const engine::Prepared
 }
 
 // The whole-ship moment about the waterline of the longitudinal forces the equations of motion carry
-// and STF's V5 (STF70 eq. 68) leaves out (docs/theory/sea-loads.md §2): the slice inertia z m u1 (M15 = M zG and
+// and STF's V5 (STF70 eq. 68) leaves out (docs/theory/sea-loads.md §7): the slice inertia z m u1 (M15 = M zG and
 // the m z^2 of I55) minus the pitch moment int z dF_x of the Froude-Krylov surge pressure where F5 has it
 // (the model switch surge_pressure_pitch_moment), computed here from the masses and the sectional
 // excitation, not by the loads.

@@ -1,6 +1,6 @@
 // The optional coefficient output (ConditionResult::added_mass ... mass_matrix): the stored
 // matrices rebuild the equations that gave the motions, and they carry STF's zero-speed symmetry
-// and the Timman-Newman speed terms (STF70 eqs. 25-28, strip-theory-stf.md §3 and §8).
+// and the Timman-Newman speed terms (STF70 eqs. 25-28, docs/theory/strip-theory.md §3 and §8).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>

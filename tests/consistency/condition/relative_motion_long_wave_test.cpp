@@ -1,5 +1,5 @@
 // The long-wave limit of the motions at points from a strip-theory solve of Wigley I
-// (point-motion.md §4): the ship follows the wave, so the relative motion vanishes and the points
+// (docs/theory/point-motion.md §4): the ship follows the wave, so the relative motion vanishes and the points
 // move with the water surface.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Closure of the sectional loads (sea-loads.md §5): the whole ship forward of its aft end carries
+// Closure of the sectional loads (docs/theory/sea-loads.md §5): the whole ship forward of its aft end carries
 // minus the residuals of the equations of motion, so V2, V3, V4 and V6 vanish there to round-off when
 // the sectional masses are the masses of the equations, with the same transom choice in both; STF's
 // V5 there is exactly minus the whole-ship moment of the longitudinal forces the equations carry.
@@ -129,7 +129,7 @@ TEST(Closure, FailsForAMassDistributionInconsistentWithTheEquations) {
 
 TEST(Closure, FailsWhenTheLoadsAndTheEquationsMakeDifferentTransomChoices) {
   // Motions without the transom terms, loads of a model that has them: at speed the residual at the
-  // stern is of the size of the loads themselves (sea-loads.md §5).
+  // stern is of the size of the loads themselves (docs/theory/sea-loads.md §5).
   const test::LoadsCase& with = wigley(true);
   const test::LoadsCase& without = wigley(false);
   const std::vector<WavelengthState> states =

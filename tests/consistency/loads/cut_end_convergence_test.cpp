@@ -1,5 +1,5 @@
 // Convergence of the shears and the torsion at an interior cut with the station spacing, at speed
-// (docs/theory/sea-loads.md §3): the cut-end term takes Q = G + D/(i omega) at the cut, so the loads
+// (docs/theory/sea-loads.md §7): the cut-end term takes Q = G + D/(i omega) at the cut, so the loads
 // converge at second order.
 #include <gtest/gtest.h>
 
@@ -13,8 +13,8 @@
 namespace seasweep::engine {
 namespace {
 
-// The observed order of a second-order quantity from 11/31/91 stations is 1.94-1.99 (docs/validation-loads.md
-// §6); a first-order one gives 0.9-1.2.
+// The observed order of a second-order quantity from 11/31/91 stations is 1.94-1.99 (docs/validation-loads.md §6);
+// a first-order one gives 0.9-1.2.
 constexpr double kSecondOrder = 1.8;
 constexpr double kRefinement = 3.0;  // 10, 30, 90 station spacings: x/L = 0.25 is a cut in all three
 const std::array<int, 3> kStations = {11, 31, 91};
@@ -67,7 +67,7 @@ TEST(CutEndTerm, VerticalShearAtSpeedConvergesAtSecondOrderInHeadAndObliqueSeas)
 
 TEST(CutEndTerm, LateralShearAndTorsionConvergeAtSecondOrderWithStripsToTheExtremeStations) {
   // With SMP's midpoint strips V2 and V4 are first order (0.96): the ends' half-spacings are left out,
-  // not the cut (docs/theory/hull.md, "The ends").
+  // not the cut (docs/theory/hull.md §1.1).
   const std::vector<double> headings = {135.0};
   std::array<LoadVector, 3> v;
   for (int i = 0; i < 3; ++i) v[i] = loads_at_quarter(kStations[i], headings, StripEnds::extreme_stations)[0];

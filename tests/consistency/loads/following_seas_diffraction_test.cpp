@@ -1,5 +1,5 @@
 // The diffraction speed terms of the sectional loads in following and quartering seas at speed
-// (docs/theory/sea-loads.md §5): STF's form and the alternative without them, on Series 60 CB 0.70.
+// (docs/theory/sea-loads.md §9): STF's form and the alternative without them, on Series 60 CB 0.70.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -63,7 +63,7 @@ TEST(DiffractionSpeedTerms, AreFlaggedInQuarteringSeasAtSpeedAndChangeTheMidship
 
 TEST(DiffractionSpeedTerms, WithoutThemTheAftEndHoldsExactlyTheDiffractionSpeedTermsOfF5AndF6) {
   // The equations of motion keep STF's F5 and F6, whose diffraction parts carry -W int D_3 / (i omega)
-  // and +W int D_2 / (i omega) (strip-theory-stf.md §4); the loads without them miss exactly these, on
+  // and +W int D_2 / (i omega) (docs/theory/strip-theory.md §4); the loads without them miss exactly these, on
   // top of STF's omitted longitudinal-force moments, which cancel in the difference of the two forms.
   const test::LoadsCase& c = series60();
   const StripModel& m = c.prepared.model;

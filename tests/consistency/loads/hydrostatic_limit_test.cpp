@@ -36,7 +36,7 @@ const test::LoadsCase& barge() {
 
 // Quasi-static hogging moment at x0 of a prismatic hull on [a, b] in the wave exp(-i k x): the
 // ship takes the heave and pitch that balance the hydrostatic load q = rho g B (zeta - eta3 + x eta5),
-// and V5 = -int_a^x0 (x0 - x) q dx (sea-loads.md §4, lever -(x - x0)).
+// and V5 = -int_a^x0 (x0 - x) q dx (docs/theory/sea-loads.md §4, lever -(x - x0)).
 cd quasi_static_bending(double a, double b, double x0, double k, double rho_g_beam) {
   const cd i(0.0, 1.0);
   // Antiderivatives of exp(-i k x) and x exp(-i k x).
@@ -69,7 +69,7 @@ TEST(BoxBargeInLongHeadWaves, MidshipBendingMomentTendsToItsQuasiStaticValue) {
     const std::vector<SectionalExcitation> e =
         sectional_excitation(c.prepared.table, s.sections, s.wave, m.density, m.gravity);
     const cd factor = (e[0].froude_krylov_heave + e[0].diffraction_heave) / (m.density * m.gravity * kBeam);
-    // STF's V5 (STF70 eq. 68) has no moments of the longitudinal forces (docs/theory/sea-loads.md §2).
+    // STF's V5 (STF70 eq. 68) has no moments of the longitudinal forces (docs/theory/sea-loads.md §7).
     const cd v5 = loads.cuts[mid](kVerticalBending);
     // Compared in phase with the quasi-static moment (the real part: crest amidships); the quadrature part
     // of V5 is a dynamic O(k) effect not in the quasi-static model, reported by the print below.

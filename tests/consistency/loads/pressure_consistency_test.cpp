@@ -1,5 +1,5 @@
-// The pressures integrate to the forces of strip theory (pressure.md §4): over a section to the
-// sectional vertical force of sea-loads.md §3, over the hull to F3 and F5; at the waterline in long
+// The pressures integrate to the forces of strip theory (docs/theory/pressure.md §4): over a section to the
+// sectional vertical force of docs/theory/sea-loads.md §3, over the hull to F3 and F5; at the waterline in long
 // waves they tend to rho g times the relative wave elevation.
 #include <gtest/gtest.h>
 
@@ -86,7 +86,7 @@ struct Expected {
   cd froude_krylov, diffraction, radiation, hydrostatic;
 };
 
-// The sectional vertical force of sea-loads.md §3 at the station of `strip`, with dG/dx and
+// The sectional vertical force of docs/theory/sea-loads.md §3 at the station of `strip`, with dG/dx and
 // d(D/(i w))/dx by central differences of the sectional coefficients (product rule for p_k), zero
 // beyond the end stations. At a free-end strip the pressures take the whole jump to zero (the strip
 // model's), this reference half of it: the sections are checked near midship, the ends through
@@ -189,7 +189,7 @@ TEST(HullPressures, IntegrateOverTheHullToTheExcitingHeaveForceAndPitchMoment) {
         }
         f3 += f * m.spans[k].length();
         f5 += -xs * f * m.spans[k].length();
-        if (m.options.surge_pressure_pitch_moment)  // a model switch, off by default (model-switches.md)
+        if (m.options.surge_pressure_pitch_moment)  // a model switch, off by default (docs/theory/model-switches.md)
           surge_moment += e[k].froude_krylov_pitch_surge * wave_phase_integrals(m.spans[k], s.wave.kx).e0;
       }
       const Vector6cd F = s.excitation.total();
@@ -234,7 +234,7 @@ TEST(HullPressures, TendToRhoGTimesTheRelativeWaveElevationAtTheWaterlineInLongW
 }
 
 TEST(HullPressures, StripDiffractionIntegratesToTheSectionalDiffractionForce) {
-  // Green's identity (strip-theory-stf.md §4) makes -int p_D n3 dl = D_3 at zero speed; with the
+  // Green's identity (docs/theory/strip-theory.md §4) makes -int p_D n3 dl = D_3 at zero speed; with the
   // trapezoidal rule over 9 offsets, within kStripDiffractionTolerance.
   const test::LoadsCase& c = wigley();
   const StripModel& m = c.prepared.model;

@@ -1,5 +1,5 @@
 // The 2-D diffraction potential of engine/loads/section_diffraction integrates, by Green's second
-// identity, to STF's sectional diffraction force D_J (strip-theory-stf.md §4) computed from the
+// identity, to STF's sectional diffraction force D_J (docs/theory/strip-theory.md §4) computed from the
 // radiation potentials: rho i omega int_C phi_D n_J dl = D_J on the same panels.
 #include "engine/loads/section_diffraction.hpp"
 
@@ -48,7 +48,7 @@ TEST_P(GreenIdentity, DiffractionPotentialIntegratesToTheSectionalDiffractionFor
     // Port panel: normal (-n_y, n_z) at (-y, z).
     heave_force += rho * iw * (phi[i] + phi[n + i]) * p.normal.z * p.length;
     sway_force += rho * iw * (phi[i] - phi[n + i]) * p.normal.y * p.length;
-    // strip-theory-stf.md §4 as engine/strip/exciting_forces.cpp evaluates it.
+    // docs/theory/strip-theory.md §4 as engine/strip/exciting_forces.cpp evaluates it.
     const double e = std::exp(k * p.mid.z) * p.length, c = std::cos(w.ky * p.mid.y),
                  sn = std::sin(w.ky * p.mid.y);
     d3 += s.psi_heave[ii] * (2.0 * p.normal.z * c - 2.0 * ratio_y * p.normal.y * sn) * e;

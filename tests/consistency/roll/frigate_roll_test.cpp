@@ -42,7 +42,7 @@ double peak_roll_per_slope(const ConditionResult& r) {
 }
 
 // Both runs stop with |f(x) - x| < tolerance, and g(x) = f(x) - x falls with slope <= -1, so each
-// stored maximum f(x) lies within the tolerance of the unique fixed point (roll-damping.md §11).
+// stored maximum f(x) lies within the tolerance of the unique fixed point (docs/theory/roll-damping.md §11).
 constexpr double kSameFixedPoint = 2.0 * kRollToleranceRad;
 
 TEST(FrigateRoll, ConvergesBelowTheBoundFromTheWaveSlope) {

@@ -15,7 +15,7 @@ namespace {
 constexpr double kRho = 1025.0;
 constexpr double kG = 9.81;
 
-// frank-close-fit.md §5: b_jk = rho g^2 Re(A_j conj(A_k)) / omega^3.
+// docs/theory/frank-close-fit.md §5: b_jk = rho g^2 Re(A_j conj(A_k)) / omega^3.
 double far_field_damping(std::complex<double> a, std::complex<double> b, double omega) {
   return kRho * kG * kG * (a * std::conj(b)).real() / std::pow(omega, 3);
 }
@@ -56,7 +56,7 @@ TEST(EnergyBalance, HoldsForTheRectangleOfBeamToDraftTwo) {
 TEST(EnergyBalance, HoldsForTheTriangle) { expect_energy_balance(triangle_contour(2.0, 1.0), 1.0, true); }
 
 TEST(SemicircleRoll, ProducesNoRollMomentAboutTheWaterlinePoint) {
-  // Every pressure force on a circle passes through its centre O (frank-close-fit.md §7). With one
+  // Every pressure force on a circle passes through its centre O (docs/theory/frank-close-fit.md §5.1). With one
   // panel per chord every panel normal passes through O, so the discrete roll terms vanish to round-off.
   CloseFitOptions options;
   options.panels_per_segment = 1;

@@ -85,7 +85,7 @@ TEST(SectionTableInterpolation, MatchesDirectSolvesBetweenGridFrequencies) {
   }
 }
 
-// Below the grid the table uses the omega -> 0 forms of frank-close-fit.md §7. Direct solves at
+// Below the grid the table uses the omega -> 0 forms of docs/theory/frank-close-fit.md §9. Direct solves at
 // omega' = 0.1, 0.03, 0.01 and 0.003 (below the hull grid's 0.2) check them for the Wigley midship
 // section and a submerged circle (whose heave has no logarithm).
 TEST(SectionTableExtrapolation, MatchesDirectSolvesBelowTheGrid) {

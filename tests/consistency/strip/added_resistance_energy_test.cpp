@@ -1,4 +1,4 @@
-// Closure checks of the Gerritsma-Beukelman added resistance (added-resistance.md §4): the power
+// Closure checks of the Gerritsma-Beukelman added resistance (docs/theory/added-resistance.md §4): the power
 // the speed-corrected sectional damping absorbs from the ship's own motion equals the power of the
 // strip-theory radiation forces of the equations of motion, and R_aw vanishes in long waves.
 #include <gtest/gtest.h>
@@ -39,7 +39,7 @@ class RadiatedPower : public ::testing::TestWithParam<std::tuple<bool, double, d
 
 // STF's sectional force -(i w + V d/dx)[(a33 + b33/(i w)) W], W the relative velocity, does the
 // mean work 1/2 int b33 |W|^2 dx on the fluid plus an end term at a transom
-// (added-resistance.md §4): the speed enters through W only, not through b33.
+// (docs/theory/added-resistance.md §4): the speed enters through W only, not through b33.
 TEST_P(RadiatedPower, OfTheShipsOwnMotionInTheSectionalDampingEqualsTheWorkOfTheStripTheoryRadiationForces) {
   const auto [transom, fn, ratio] = GetParam();
   const test::SolvedHull& h = hull(transom);

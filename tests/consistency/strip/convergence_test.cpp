@@ -10,7 +10,7 @@ namespace {
 
 // Midpoint strips integrate smooth sectional data to second order in the station spacing (the
 // change falls 4x per halving; at least 3x required), and constant-strength panels converge at
-// first order in the panel size (frank-close-fit.md §7: 2x per halving; at least 1.5x required,
+// first order in the panel size (docs/theory/frank-close-fit.md §7: 2x per halving; at least 1.5x required,
 // for the pre-asymptotic range of coarse panels).
 constexpr double kStationRatio = 3.0;
 constexpr double kPanelRatio = 1.5;

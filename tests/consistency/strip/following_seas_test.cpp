@@ -1,4 +1,4 @@
-// Following seas: omega_e passes through zero and changes sign (strip-theory-stf.md §1).
+// Following seas: omega_e passes through zero and changes sign (docs/theory/strip-theory.md §1).
 #include <gtest/gtest.h>
 
 #include <cmath>

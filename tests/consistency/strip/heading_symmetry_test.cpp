@@ -1,5 +1,5 @@
 // Headings mu and 360 - mu mirror the wave about the centreplane: the vertical motions are the
-// same and sway, roll and yaw change sign (strip-theory-stf.md §1).
+// same and sway, roll and yaw change sign (docs/theory/strip-theory.md §1).
 #include <gtest/gtest.h>
 
 #include "tests/support/strip_fixture.hpp"

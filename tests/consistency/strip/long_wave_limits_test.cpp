@@ -1,4 +1,4 @@
-// Long-wave limits of the motions (strip-theory-stf.md §8.4-8.5): the ship follows the wave.
+// Long-wave limits of the motions (docs/theory/strip-theory.md §8.4-8.5): the ship follows the wave.
 #include <gtest/gtest.h>
 
 #include <cmath>

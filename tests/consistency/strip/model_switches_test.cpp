@@ -112,7 +112,7 @@ TEST(RadiiOfGyrationAxis, ShiftsTheDryRollPeriodByHalfTheSquaredCgHeightOverTheR
 }
 
 // The loads carry each switched term exactly where the equations of motion do, so they close at the
-// aft end with every combination (sea-loads.md §5); the masses sit 1.5 T above their sections'
+// aft end with every combination (docs/theory/sea-loads.md §5); the masses sit 1.5 T above their sections'
 // centroids, so that the C55 term is not zero.
 TEST(ModelSwitches, LeaveTheSectionalLoadsClosedInEveryCombination) {
   // Round-off, as in tests/consistency/loads/closure_test.cpp.
@@ -127,7 +127,7 @@ TEST(ModelSwitches, LeaveTheSectionalLoadsClosedInEveryCombination) {
       model.pitch_restoring_volume_term = volume;
       const test::LoadsCase c = test::loads_case(hull, masses, {135.0}, {0.2}, {1.0, 2.0}, 12, false, model);
       for (const WavelengthState& s : test::solved_states(c.prepared, {135.0, 0.2, 50.0}, {1.0, 2.0})) {
-        // STF's V5 leaves the moments of the longitudinal forces at the aft end (sea-loads.md §2).
+        // STF's V5 leaves the moments of the longitudinal forces at the aft end (docs/theory/sea-loads.md §7).
         const SectionalLoads loads =
             test::closing(sectional_loads(c.prepared.model, c.ship.hull, c.prepared.table, c.masses, s), c, s);
         EXPECT_LT(closure_residual(loads), kClosureTolerance)

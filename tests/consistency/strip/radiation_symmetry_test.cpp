@@ -1,4 +1,4 @@
-// Symmetry relations of the STF coefficients (strip-theory-stf.md §8): zero-speed symmetry,
+// Symmetry relations of the STF coefficients (docs/theory/strip-theory.md §8): zero-speed symmetry,
 // Timman-Newman, fore-and-aft symmetry, and the frame check against STF's own S-frame tables.
 #include <gtest/gtest.h>
 
@@ -83,7 +83,7 @@ TEST(RadiationCoefficients, VanishInTheHeavePitchCouplingOfAForeAftSymmetricHull
   EXPECT_LT(std::abs(a(4, 2)), 1e-10 * reference);
 }
 
-// STF (1970) eqs. 7-14 and 39-54 as tabulated in strip-theory-stf.md §3.1 (S-frame: x forward,
+// STF (1970) eqs. 7-14 and 39-54 as tabulated in docs/theory/strip-theory.md §3.1 (S-frame: x forward,
 // transom at the most negative x), coded independently of the general formula.
 void stf_tables(const Strips& s, double omega, double u, std::size_t transom, double xa, Matrix6d& a, Matrix6d& b) {
   double ia33 = 0, ib33 = 0, ixa33 = 0, ixb33 = 0, ix2a33 = 0, ix2b33 = 0;

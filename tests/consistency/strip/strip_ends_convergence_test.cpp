@@ -1,4 +1,4 @@
-// The ends of the strip rule (engine/hull/hull.hpp, StripEnds; docs/theory/hull.md "The ends"): with SMP's
+// The ends of the strip rule (engine/hull/hull.hpp, StripEnds; docs/theory/hull.md §1.1): with SMP's
 // midpoint layout the half-spacings next to the extreme stations are left out, so the lateral wave
 // forces of a hull with draft at its ends converge at first order in the station spacing; strips that
 // reach the extreme stations make it second order.

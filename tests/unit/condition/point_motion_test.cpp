@@ -1,4 +1,4 @@
-// Rigid-body kinematics of points fixed in the ship against closed forms (point-motion.md §1-2).
+// Rigid-body kinematics of points fixed in the ship against closed forms (docs/theory/point-motion.md §1-2).
 #include "engine/condition/point_motion.hpp"
 
 #include <gtest/gtest.h>
@@ -116,7 +116,7 @@ TEST(RelativeMotion, IsTheIncidentWaveMinusTheVerticalDisplacementOfThePoint) {
   IncidentWave wave;
   wave.wavenumber = 0.02;
   wave.kx = 0.02;
-  // A ship that follows a long head wave: heave 1, pitch i k (conventions.md). The relative motion
+  // A ship that follows a long head wave: heave 1, pitch i k (docs/conventions.md). The relative motion
   // at x is exp(-i k x) - 1 + i k x = -(k x)^2 / 2 + O((k x)^3).
   Vector6cd eta = Vector6cd::Zero();
   eta(2) = 1.0;

@@ -20,7 +20,7 @@ TEST(WholeShipMass, InertiasAboutTheOriginAddTheParallelAxisTerm) {
   w.zg = -2.0;
   w.product_xz = 50.0;
   const MassProperties p = mass_properties(w, 42.0);
-  EXPECT_NEAR(p.i44, 1000.0 * (9.0 + 4.0), kRoundOff * p.i44);  // conventions.md: I44 = M (kxx^2 + zG^2)
+  EXPECT_NEAR(p.i44, 1000.0 * (9.0 + 4.0), kRoundOff * p.i44);  // docs/conventions.md: I44 = M (kxx^2 + zG^2)
   EXPECT_NEAR(p.i55, 1000.0 * (100.0 + 4.0), kRoundOff * p.i55);
   EXPECT_NEAR(p.i66, 1000.0 * 121.0, kRoundOff * p.i66);
   EXPECT_EQ(p.i46, 50.0);

@@ -77,7 +77,7 @@ std::complex<double> reference(std::complex<double> w) {
   return {static_cast<double>(value.real()), static_cast<double>(value.imag())};
 }
 
-// The acceptance level; the implementation reaches about 1e-14 (frank-close-fit.md §3).
+// The acceptance level; the implementation reaches about 1e-14 (docs/theory/frank-close-fit.md §3).
 constexpr double kRelativeTolerance = 1e-12;
 
 TEST(ExpE1, MatchesAnIndependentLongDoubleEvaluationOverTheClosedLeftQuadrant) {

@@ -18,7 +18,7 @@ constexpr double kStep = 1e-5;
 constexpr double kDifferenceTolerance = 1e-7;
 
 TEST(GreenFunction, SatisfiesTheLinearFreeSurfaceCondition) {
-  // dG/dz - K G = 0 on z = 0 (frank-close-fit.md §1, §2).
+  // dG/dz - K G = 0 on z = 0 (docs/theory/frank-close-fit.md §1, §2).
   const double k = 1.3;
   const Point2 source{0.2, -0.7};
   for (double y : {-2.0, -0.3, 0.1, 0.9, 3.0}) {
@@ -95,7 +95,7 @@ TEST(LogSegmentIntegral, MatchesQuadratureOffThePanelIncludingTheGradient) {
 }
 
 TEST(LogSegmentIntegral, JumpsByPiAcrossThePanelOnTheNormalSide) {
-  // frank-close-fit.md §4: the normal component tends to +pi from the normal side, -pi from the other.
+  // docs/theory/frank-close-fit.md §4: the normal component tends to +pi from the normal side, -pi from the other.
   const Panel panel = make_panel({0.0, -1.0}, {1.0, -1.0}, {0.0, -1.0});
   const double eps = 1e-12;
   EXPECT_NEAR(panel.normal.z * log_segment_integral(panel, {0.5, -1.0 - eps}).dz, std::numbers::pi, 1e-9);
@@ -116,7 +116,7 @@ TEST(SourcePanelIntegral, MatchesBruteForceIntegrationOfTheGreenFunction) {
           0.5 * panel.length * fine.weights[g] *
           green_function(k, p, {panel.start.y + s * panel.tangent.y, panel.start.z + s * panel.tangent.z});
     }
-    // Four Gauss points on the bounded remainder: 1e-6 of the integral (frank-close-fit.md §4).
+    // Four Gauss points on the bounded remainder: 1e-6 of the integral (docs/theory/frank-close-fit.md §4).
     EXPECT_LT(std::abs(source_panel_integral(panel, p, k, rule).value - value), 1e-6 * std::abs(value));
     EXPECT_LT(std::abs(source_panel_potential(panel, p, k, rule) - value), 1e-6 * std::abs(value));
   }

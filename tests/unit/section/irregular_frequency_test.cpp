@@ -10,7 +10,7 @@ namespace seasweep::engine {
 namespace {
 
 TEST(RectangleIrregularWavenumber, GivesTheValuesOfTheTheoryNoteForBeamToDraftTwo) {
-  // frank-close-fit.md §6: Kb = 1.7127, 3.1533, 4.7131 for B/T = 2 (b = B/2 = 1).
+  // docs/theory/frank-close-fit.md §6: Kb = 1.7127, 3.1533, 4.7131 for B/T = 2 (b = B/2 = 1).
   EXPECT_NEAR(rectangle_irregular_wavenumber(2.0, 1.0, 1), 1.7127, 1e-4);
   EXPECT_NEAR(rectangle_irregular_wavenumber(2.0, 1.0, 2), 3.1533, 1e-4);
   EXPECT_NEAR(rectangle_irregular_wavenumber(2.0, 1.0, 3), 4.7131, 1e-4);
