@@ -16,8 +16,8 @@
 namespace seasweep::engine {
 
 // With panels_per_segment = 0 each offset segment is split into
-// ceil(kDefaultMinimumPanels / segments) panels, so an 8-segment SMP section gets 4 panels per
-// segment and a 32-segment one gets 1. Chosen from the convergence study in
+// ceil(kDefaultMinimumPanels / segments) panels, so an 8-segment SMP section gets 6 panels per
+// segment and a 32-segment one gets 2 (64 per half section). Chosen from the convergence study in
 // docs/validation-section.md (a33, b33, a22, b22 within 1 % of the converged polygon value).
 inline constexpr int kDefaultMinimumPanels = 48;
 

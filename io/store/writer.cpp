@@ -21,8 +21,6 @@ bool same_axis_value(double a, double b) {
   return std::abs(a - b) <= kAxisTolerance * std::max(1.0, std::abs(b));
 }
 
-std::string short_hash(const std::string& h) { return h.empty() ? "(none)" : h; }
-
 }  // namespace
 
 struct StoreWriter::Impl {
@@ -211,32 +209,10 @@ StoreWriter StoreWriter::resume(const std::string& path, const ResumeExpectation
   auto impl = std::make_unique<Impl>(
       detail::OpenStore::open(path, detail::Access::read_write, detail::kResumeAdvice), options);
   const StoreSpec& spec = impl->store.spec();
-  std::vector<std::string> mismatches;
-  if (!expected.config_sha256.empty() && expected.config_sha256 != spec.config_sha256) {
-    mismatches.push_back(
-        "the sweep config differs from the one the store was made with (config_sha256 stored " +
-        short_hash(spec.config_sha256) + ", now " + expected.config_sha256 + ")");
-  }
-  for (const auto& [name, sha] : expected.hull_sha256) {
-    const HullInfo* found = nullptr;
-    for (const HullInfo& h : spec.hulls)
-      if (h.name == name) found = &h;
-    if (found == nullptr) {
-      mismatches.push_back("hull '" + name + "' is not in the store");
-    } else if (!sha.empty() && sha != found->input_sha256) {
-      mismatches.push_back("hull '" + name + "': its input file " + found->input_file +
-                           " changed (sha256 stored " + short_hash(found->input_sha256) + ", now " + sha +
-                           ")");
-    }
-  }
-  if (!mismatches.empty() && !expected.force) {
-    std::string message = "refusing to resume:";
-    for (const std::string& m : mismatches) message += "\n  " + m;
-    message +=
-        "\n  (--force resumes anyway, keeping the store's axes and hulls, and records that in its history; or rerun "
-        "with --overwrite instead of --resume to start a new store)";
-    throw StoreError(path, "/", message);
-  }
+  const ResumeDifferences differences = resume_differences(spec, expected);
+  const std::string refusal = resume_refusal(differences, expected.force);
+  if (!refusal.empty()) throw StoreError(path, "/", refusal);
+  const std::vector<std::string>& mismatches = differences.inputs;
   impl->forced = mismatches;
   if (!expected.seasweep_version.empty() && expected.seasweep_version != spec.seasweep_version) {
     impl->warnings.push_back("the store was written by SeaSweep " + spec.seasweep_version + " and is resumed by " +

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/sweep/result_sink.hpp"
+#include "io/store/resume_rules.hpp"
 #include "io/store/schema.hpp"
 
 namespace seasweep::io {
@@ -19,16 +20,6 @@ namespace seasweep::io {
 struct WriterOptions {
   // fsync the file at most this often (and always at close); zero: after every condition.
   std::chrono::milliseconds fsync_interval{5000};
-};
-
-// What a resumed store must match. Empty config_sha256 / hull hashes are not checked.
-struct ResumeExpectation {
-  std::string config_sha256;
-  std::vector<std::pair<std::string, std::string>> hull_sha256;  // (hull name, sha256 of its input file)
-  bool force = false;  // --force: accept mismatches (the store's own axes and hulls are kept)
-  // The program resuming, recorded in the store's history; another version than the store's
-  // gives a warning. Empty: not checked, recorded as "unknown".
-  std::string seasweep_version;
 };
 
 // True if `path` holds no store that a resume could continue: missing, empty, or the stub of a
@@ -42,9 +33,9 @@ class StoreWriter final : public engine::ResultSink {
   // process holds open (store_file.hpp).
   static StoreWriter create(const std::string& path, const StoreSpec& spec, bool overwrite = false,
                             WriterOptions options = {});
-  // Opens an existing store read-write after checking it against `expected`: a config or hull
-  // hash mismatch is a StoreError naming what differs (unless expected.force); a store that cannot
-  // be opened is a StoreError with recovery advice.
+  // Opens an existing store read-write after checking it against `expected` by the rules of
+  // resume_rules.hpp: a refusal is a StoreError naming what differs and what to do; a store that
+  // cannot be opened is a StoreError with recovery advice.
   static StoreWriter resume(const std::string& path, const ResumeExpectation& expected,
                             WriterOptions options = {});
 

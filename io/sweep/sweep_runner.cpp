@@ -116,6 +116,8 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
     ResumeExpectation expected;
     expected.config_sha256 = config.sha256;
     for (const SweepHull& h : config.hulls) expected.hull_sha256.emplace_back(h.name, h.file_sha256);
+    expected.axes = ResumeAxes{config.matrix.headings_deg, config.matrix.froude_numbers, config.matrix.wave_steepness,
+                               config.matrix.wavelength_ratios};
     expected.force = request.force;
     expected.seasweep_version = SEASWEEP_VERSION;
     writer.emplace(StoreWriter::resume(request.store, expected));
@@ -136,14 +138,6 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
                                                 std::to_string(recorded.index + 1) + "/" +
                                                 std::to_string(recorded.count) + " (or without --shard)");
       }
-    }
-    bool same_layout = stored.headings_deg == config.matrix.headings_deg && stored.froude_numbers == config.matrix.froude_numbers &&
-                       stored.wave_steepness == config.matrix.wave_steepness &&
-                       stored.wavelength_ratios == config.matrix.wavelength_ratios && stored.hulls.size() == config.hulls.size();
-    for (std::size_t i = 0; same_layout && i < config.hulls.size(); ++i) same_layout = stored.hulls[i].name == config.hulls[i].name;
-    if (!same_layout) {
-      throw StoreError(request.store, "", "the config's hulls or condition axes differ from the store's, so its conditions cannot be "
-                                          "resumed even with --force; start a new store (another --out, or delete this one)");
     }
   } else {
     bool replace = request.overwrite;

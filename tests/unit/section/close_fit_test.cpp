@@ -17,7 +17,9 @@ constexpr double kG = 9.81;
 
 TEST(EffectivePanelsPerSegment, GivesAtLeastTheDefaultPanelCountPerHalfSection) {
   CloseFitOptions o;
-  EXPECT_EQ(effective_panels_per_segment(semicircle_contour(1.0, 8), o), kDefaultMinimumPanels / 8);
+  // The examples of close_fit.hpp: 8 segments get 6 panels each, 32 get 2 (ceil(48 / 32)), 64 get 1.
+  EXPECT_EQ(effective_panels_per_segment(semicircle_contour(1.0, 8), o), 6);
+  EXPECT_EQ(effective_panels_per_segment(semicircle_contour(1.0, 32), o), 2);
   EXPECT_EQ(effective_panels_per_segment(semicircle_contour(1.0, 64), o), 1);
   o.panels_per_segment = 3;
   EXPECT_EQ(effective_panels_per_segment(semicircle_contour(1.0, 64), o), 3);

@@ -97,5 +97,66 @@ TEST(Resume, ForceAcceptsMismatchesAndReportsThem) {
   EXPECT_EQ(w.spec().config_sha256, spec.config_sha256);  // the store keeps its own
 }
 
+ResumeAxes axes_of(const StoreSpec& spec) {
+  return {spec.headings_deg, spec.froude_numbers, spec.wave_steepness, spec.wavelength_ratios};
+}
+
+TEST(Resume, RefusesOtherAxesEvenWithForceAndDoesNotAdviseIt) {
+  testing::TempDir dir;
+  const StoreSpec spec = synthetic_spec();
+  const std::string path = half_done_store(dir, spec);
+  ResumeExpectation e = expect_spec(spec);
+  e.axes = axes_of(spec);
+  e.axes->froude_numbers.back() += 0.05;
+  e.config_sha256 = synthetic_spec(1).config_sha256;  // a changed axis changes the config too
+  const std::string m = message_of([&] { StoreWriter::resume(path, e); });
+  EXPECT_NE(m.find("the Froude numbers differ"), std::string::npos) << m;
+  EXPECT_NE(m.find("not even with --force"), std::string::npos) << m;
+  EXPECT_EQ(m.find("--force resumes anyway"), std::string::npos) << m;
+  e.force = true;
+  EXPECT_NE(message_of([&] { StoreWriter::resume(path, e); }).find("the Froude numbers differ"), std::string::npos);
+}
+
+// Every refusal's advice holds: where it offers --force, --force resumes; where it does not, --force is refused too.
+TEST(Resume, TheAdviceOfEveryRefusalIsWhatTheNextResumeDoes) {
+  testing::TempDir dir;
+  const StoreSpec spec = synthetic_spec();
+  const std::string path = half_done_store(dir, spec);
+  std::vector<ResumeExpectation> cases;
+  ResumeExpectation base = expect_spec(spec);
+  base.axes = axes_of(spec);
+  base.config_sha256 = synthetic_spec(1).config_sha256;
+  cases.push_back(base);  // config changed, same axes
+  ResumeExpectation hull_file = base;
+  hull_file.hull_sha256[0].second = std::string(64, 'f');
+  cases.push_back(hull_file);
+  ResumeExpectation headings = base;
+  headings.axes->headings_deg.push_back(200.0);
+  cases.push_back(headings);
+  ResumeExpectation hulls = base;
+  std::swap(hulls.hull_sha256[0], hulls.hull_sha256[1]);
+  cases.push_back(hulls);
+  ResumeExpectation missing = base;
+  missing.hull_sha256.pop_back();
+  cases.push_back(missing);
+  int offered = 0, withheld = 0;
+  for (ResumeExpectation e : cases) {
+    const std::string advice = message_of([&] { StoreWriter::resume(path, e); });
+    ASSERT_NE(advice.find("refusing to resume"), std::string::npos) << advice;
+    e.force = true;
+    const std::string forced = message_of([&] { StoreWriter::resume(path, e).close(); });
+    if (advice.find("--force resumes anyway") != std::string::npos) {
+      ++offered;
+      EXPECT_EQ(forced, "") << advice;
+    } else {
+      ++withheld;
+      EXPECT_NE(advice.find("start a new store"), std::string::npos) << advice;
+      EXPECT_NE(forced.find("refusing to resume"), std::string::npos) << advice;
+    }
+  }
+  EXPECT_EQ(offered, 2);
+  EXPECT_EQ(withheld, 3);
+}
+
 }  // namespace
 }  // namespace seasweep::io
