@@ -8,6 +8,7 @@
 #include "engine/hull/mass.hpp"
 #include "engine/model_options.hpp"
 #include "engine/roll/roll_damping_input.hpp"
+#include "engine/section/irregular_frequency.hpp"
 
 namespace seasweep::engine {
 
@@ -20,7 +21,6 @@ struct ConditionMatrix {
   friend bool operator==(const ConditionMatrix&, const ConditionMatrix&) = default;
 };
 
-enum class IrregularFrequencyTreatment { lid, interpolate, none };
 enum class PrintOption { max, min };  // Set 2 PRNTOP
 
 // Data Card Set 21: the 2-D coefficient grid in nondimensional omega_e sqrt(Lpp/g).
@@ -38,7 +38,7 @@ struct AnalysisOptions {
   std::vector<int> pressure_sections;  // Set 29: 1-based section numbers with pressures (empty: none)
   std::vector<int> printed_cuts;       // Set 30: 1-based cut numbers printed in the classic report
   FrequencyGridRequest frequency_grid;  // Set 21
-  IrregularFrequencyTreatment irregular_frequencies = IrregularFrequencyTreatment::lid;  // Set 22
+  IrregularFrequencyMode irregular_frequencies = IrregularFrequencyMode::lid;  // Set 22
   PrintOption print = PrintOption::max;
   friend bool operator==(const AnalysisOptions&, const AnalysisOptions&) = default;
 };

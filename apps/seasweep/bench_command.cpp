@@ -7,6 +7,7 @@
 #include <ctime>
 #include <filesystem>
 #include <memory>
+#include <numbers>
 
 #include "apps/seasweep/commands.hpp"
 #include "apps/seasweep/sweep_execution.hpp"
@@ -60,8 +61,8 @@ void condition_benchmark(const io::SweepConfig& config, int repeats) {
         const engine::Condition c{heading, fn, config.matrix.wave_steepness.front()};
         Clock::time_point t = Clock::now();
         for (double ratio : config.matrix.wavelength_ratios) {
-          const double k = 2.0 * M_PI / (ratio * hull.model.lpp), w0 = std::sqrt(hull.model.gravity * k);
-          const double we = std::abs(w0 - k * fn * std::sqrt(hull.model.gravity * hull.model.lpp) * std::cos(heading * M_PI / 180.0));
+          const double k = 2.0 * std::numbers::pi / (ratio * hull.model.lpp), w0 = std::sqrt(hull.model.gravity * k);
+          const double we = std::abs(w0 - k * fn * std::sqrt(hull.model.gravity * hull.model.lpp) * std::cos(heading * std::numbers::pi / 180.0));
           for (std::size_t s = 0; s < hull.table.section_count(); ++s) {
             const engine::SectionState st = hull.table.at(s, std::max(we, 1e-3));
             if (st.omega < 0.0) std::printf(" ");  // keeps the call from being optimised away

@@ -2,21 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <numbers>
 
 #include "engine/errors.hpp"
+#include "engine/strip/message_number.hpp"
 
 namespace seasweep::engine {
 namespace {
 
 using cd = std::complex<double>;
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
 
 std::optional<std::size_t> position(const std::vector<double>& axis, double value) {
   const auto it = std::find(axis.begin(), axis.end(), value);
@@ -76,7 +70,7 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
       const auto f = position(hull.own_conditions.froude_numbers, condition.froude_number);
       if (!f) {
         throw ModelError("viscous roll damping", "Option 2 (IDAMP = 2) gives B2, B3 per Froude number of the hull file (Data Card "
-                                                 "Set 32); Fn = " + number(condition.froude_number) + " is not one of them");
+                                                 "Set 32); Fn = " + message_number(condition.froude_number) + " is not one of them");
       }
       froude_index = *f;
     }
@@ -85,7 +79,7 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
     roll.tolerance = options.roll_tolerance;
     roll.max_iterations = options.roll_max_iterations;
     roll.initial_estimate = options.roll_initial_estimate ? options.roll_initial_estimate : roll_estimate(hull, condition);
-    const double wave_slope = M_PI / condition.wave_steepness;  // k zeta_a = pi / (lambda/H)
+    const double wave_slope = std::numbers::pi / condition.wave_steepness;  // k zeta_a = pi / (lambda/H)
     r.roll = iterate_roll(states, hull.roll_damping ? &*hull.roll_damping : nullptr, wave_slope, froude_index, roll, r.warnings);
 
     // Shears per rho g zeta_a B Lpp, moments per rho g zeta_a B Lpp^2, pressure per rho g zeta_a (docs/conventions.md).
@@ -161,11 +155,11 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
     const std::size_t flagged = std::count(r.low_encounter_frequency.begin(), r.low_encounter_frequency.end(), 1);
     if (flagged > 0) {
       r.warnings.push_back(std::to_string(flagged) + " of " + std::to_string(nw) + " wavelengths have |omega_e| sqrt(L/g) below " +
-                           number(options.low_encounter_frequency) + " (low_encounter_frequency): strip theory is unrealistic there");
+                           message_number(options.low_encounter_frequency) + " (low_encounter_frequency): strip theory is unrealistic there");
     }
     if (diffraction_speed_flagged > 0) {
       r.warnings.push_back(std::to_string(diffraction_speed_flagged) + " of " + std::to_string(nw) +
-                           " wavelengths have |omega_0 / omega_e| above " + number(kDiffractionSpeedFactorWarning) +
+                           " wavelengths have |omega_0 / omega_e| above " + message_number(kDiffractionSpeedFactorWarning) +
                            ": the STF diffraction speed terms multiply the sectional diffraction force there, so the "
                            "shears and torsion are unreliable (docs/theory/sea-loads.md §9)");
     }

@@ -4,17 +4,15 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numbers>
 #include <sstream>
+
+#include "engine/strip/message_number.hpp"
 
 namespace seasweep::engine {
 namespace {
 
-std::string degrees(double rad) {
-  std::ostringstream s;
-  s.precision(3);
-  s << rad * 180.0 / M_PI << " deg";
-  return s.str();
-}
+std::string degrees(double rad) { return message_number(rad * 180.0 / std::numbers::pi, 3) + " deg"; }
 
 struct RootResult {
   double x = 0.0;   // the last argument of f: the states are solved there

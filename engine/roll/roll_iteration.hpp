@@ -1,7 +1,8 @@
 #pragma once
-// The quasi-linear roll iteration of one condition (SMP manual eqs. 11-13; theory README, "The
-// SMP roll iteration"): the viscous roll damping depends on the roll amplitude, which depends on
+// The quasi-linear roll iteration of one condition (SMP manual eqs. 11-13; docs/theory/README.md §3):
+// the viscous roll damping depends on the roll amplitude, which depends on
 // the damping. Solves the lateral systems of the condition's wavelengths in place.
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,14 +21,14 @@ enum class RollLinearisation {
 // |computed maximum - estimate| < 0.01 deg: the converged maximum is then within 0.01 deg of the fixed
 // point (docs/theory/roll-damping.md §11), so per-frequency RAOs are smooth. SMP stops at one degree (Set 31), which
 // leaves the damping anywhere in a +-1 deg band; `roll_tolerance_deg = 1` restores that rule.
-inline constexpr double kRollToleranceRad = 0.01 * M_PI / 180.0;
+inline constexpr double kRollToleranceRad = 0.01 * std::numbers::pi / 180.0;
 inline constexpr int kRollMaxIterations = 50;
 // The largest roll amplitude at which the viscous damping is evaluated (docs/theory/roll-damping.md §11): an
 // engineering bound, not a published range. Ikeda's components assume the upright wetted section
 // with its bilge (and keel) submerged, which ship-like sections lose towards 45 deg; on the frigate
 // of tests/data/frigate-150 the computed maximum f(phi) stops falling near 50 deg, where the
 // components break down. A fixed point above the bound is reported as not converged.
-inline constexpr double kMaxRollAmplitudeRad = 45.0 * M_PI / 180.0;
+inline constexpr double kMaxRollAmplitudeRad = 45.0 * std::numbers::pi / 180.0;
 
 struct RollIterationOptions {
   RollLinearisation linearisation = RollLinearisation::smp_maximum;

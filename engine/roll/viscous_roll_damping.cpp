@@ -53,6 +53,29 @@ std::vector<double> percentage_fractions(const RollDampingInput& in, std::size_t
   return f;
 }
 
+// The bilge-keel damping of one strip, normal force and hull pressure (zero where it has no keel);
+// the keel's radius is Ikeda's mid-bilge r where the input gives none.
+BilgeKeelDampingPerLength strip_keel_damping(const RollSection& s, double og, const RollDampingCondition& c,
+                                             double density) {
+  if (s.keel_length <= 0.0) return {};
+  const double radius = s.keel_radius > 0.0 ? s.keel_radius : ikeda_bilge_keel_radius(s.shape, og);
+  const BilgeKeelDampingPerLength bk =
+      ikeda_bilge_keel_damping_per_length({s.shape, og, s.keel_width, radius}, c.omega, c.amplitude, density);
+  return {s.keel_length * bk.normal_force, s.keel_length * bk.hull_pressure};
+}
+
+// The components in output order, the two bilge-keel ones last when the hull has keels, with totals.
+std::vector<RollDampingComponent> closed_components(std::vector<RollDampingComponent> out, bool bilge_keels,
+                                                    RollDampingComponent keel_normal,
+                                                    RollDampingComponent keel_pressure) {
+  if (bilge_keels) {
+    out.push_back(std::move(keel_normal));
+    out.push_back(std::move(keel_pressure));
+  }
+  for (auto& x : out) close(x);
+  return out;
+}
+
 }  // namespace
 
 ViscousRollDampingModel::ViscousRollDampingModel(const Hull& hull, const RollDampingInput& input,
@@ -129,21 +152,11 @@ std::vector<RollDampingComponent> ViscousRollDampingModel::option1_components(
     if (!s.surface_piercing || s.shape.beam <= 0.0) continue;
     eddy.per_strip[k] =
         s.strip_length * ikeda_eddy_damping_per_length(s.shape, og_, c.omega, c.amplitude, density_);
-    if (s.keel_length > 0.0) {
-      const double radius = s.keel_radius > 0.0 ? s.keel_radius : ikeda_bilge_keel_radius(s.shape, og_);
-      const BilgeKeelDampingPerLength bk = ikeda_bilge_keel_damping_per_length(
-          {s.shape, og_, s.keel_width, radius}, c.omega, c.amplitude, density_);
-      keel_normal.per_strip[k] = s.keel_length * bk.normal_force;
-      keel_pressure.per_strip[k] = s.keel_length * bk.hull_pressure;
-    }
+    const BilgeKeelDampingPerLength keel = strip_keel_damping(s, og_, c, density_);
+    keel_normal.per_strip[k] = keel.normal_force;
+    keel_pressure.per_strip[k] = keel.hull_pressure;
   }
-  std::vector<RollDampingComponent> out{friction, eddy};
-  if (input_.bilge_keels) {
-    out.push_back(keel_normal);
-    out.push_back(keel_pressure);
-  }
-  for (auto& x : out) close(x);
-  return out;
+  return closed_components({friction, eddy}, input_.bilge_keels, keel_normal, keel_pressure);
 }
 
 std::vector<RollDampingComponent> ViscousRollDampingModel::ikeda_components(
@@ -173,21 +186,11 @@ std::vector<RollDampingComponent> ViscousRollDampingModel::ikeda_components(
     if (!s.surface_piercing || s.shape.beam <= 0.0) continue;
     eddy.per_strip[k] = eddy_speed * s.strip_length *
                         ikeda_eddy_damping_per_length(s.shape, og_, c.omega, c.amplitude, density_);
-    if (s.keel_length > 0.0) {
-      const double radius = s.keel_radius > 0.0 ? s.keel_radius : ikeda_bilge_keel_radius(s.shape, og_);
-      const BilgeKeelDampingPerLength bk = ikeda_bilge_keel_damping_per_length(
-          {s.shape, og_, s.keel_width, radius}, c.omega, c.amplitude, density_);
-      keel_normal.per_strip[k] = s.keel_length * bk.normal_force;
-      keel_pressure.per_strip[k] = s.keel_length * bk.hull_pressure;
-    }
+    const BilgeKeelDampingPerLength keel = strip_keel_damping(s, og_, c, density_);
+    keel_normal.per_strip[k] = keel.normal_force;
+    keel_pressure.per_strip[k] = keel.hull_pressure;
   }
-  std::vector<RollDampingComponent> out{friction, eddy, lift};
-  if (input_.bilge_keels) {
-    out.push_back(keel_normal);
-    out.push_back(keel_pressure);
-  }
-  for (auto& x : out) close(x);
-  return out;
+  return closed_components({friction, eddy, lift}, input_.bilge_keels, keel_normal, keel_pressure);
 }
 
 std::vector<RollDampingComponent> ViscousRollDampingModel::modelled_components(

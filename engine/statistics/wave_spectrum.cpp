@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 namespace seasweep::engine {
@@ -45,8 +46,8 @@ double interp(double x, const std::vector<double>& xs, const std::vector<double>
 }
 
 double spreading(double theta_deg, double s) {
-  const double t = theta_deg * M_PI / 180.0;
-  return std::abs(t) <= M_PI / 2 + 1e-12 ? std::pow(std::abs(std::cos(t)), 2.0 * s) : 0.0;
+  const double t = theta_deg * std::numbers::pi / 180.0;
+  return std::abs(t) <= std::numbers::pi / 2 + 1e-12 ? std::pow(std::abs(std::cos(t)), 2.0 * s) : 0.0;
 }
 
 }  // namespace
@@ -66,7 +67,7 @@ double jonswap_normalisation(double gamma) {
 }
 
 double wave_spectrum(const SeaState& sea, double omega) {
-  const double wp = 2.0 * M_PI / sea.tp;
+  const double wp = 2.0 * std::numbers::pi / sea.tp;
   const double x = omega / wp;
   double shape = pm_shape(x);
   if (sea.kind == SpectrumKind::jonswap) shape *= peak_enhancement(x, sea.gamma) / jonswap_normalisation(sea.gamma);
@@ -77,7 +78,7 @@ std::vector<double> integration_grid(std::vector<double> omega, double tp) {
   std::sort(omega.begin(), omega.end());
   const double lo = omega.front(), hi = omega.back();
   const auto n = std::max<std::size_t>(
-      kMinGridPoints, static_cast<std::size_t>(std::ceil((hi - lo) * tp / (2.0 * M_PI) * kStepsPerPeak)) + 1);
+      kMinGridPoints, static_cast<std::size_t>(std::ceil((hi - lo) * tp / (2.0 * std::numbers::pi) * kStepsPerPeak)) + 1);
   std::vector<double> grid(omega);
   for (std::size_t i = 0; i < n; ++i) grid.push_back(lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1));
   std::sort(grid.begin(), grid.end());
@@ -90,7 +91,7 @@ double ResponseMoments::significant_amplitude() const { return 2.0 * std::sqrt(m
 ResponseMoments response_moments(const std::vector<DirectionalTransfer>& dirs, const SeaState& sea, double speed,
                                  double gravity) {
   const double norm = sea.kind == SpectrumKind::jonswap ? jonswap_normalisation(sea.gamma) : 1.0;
-  const double wp = 2.0 * M_PI / sea.tp;
+  const double wp = 2.0 * std::numbers::pi / sea.tp;
   ResponseMoments out;
   for (const DirectionalTransfer& d : dirs) {
     if (d.omega.size() < 2) continue;  // no frequency range: no energy
@@ -100,7 +101,7 @@ ResponseMoments response_moments(const std::vector<DirectionalTransfer>& dirs, c
     std::vector<double> w(order.size()), r(order.size());
     for (std::size_t i = 0; i < order.size(); ++i) w[i] = d.omega[order[i]], r[i] = d.rao2[order[i]];
     const std::vector<double> grid = integration_grid(d.omega, sea.tp);
-    const double c = std::cos(d.heading_deg * M_PI / 180.0);
+    const double c = std::cos(d.heading_deg * std::numbers::pi / 180.0);
     std::vector<double> sr(grid.size()), sr2(grid.size());
     for (std::size_t i = 0; i < grid.size(); ++i) {
       const double x = grid[i] / wp;

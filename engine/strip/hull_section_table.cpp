@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "engine/section/frequency_grid.hpp"
 
@@ -15,8 +16,8 @@ EncounterRange encounter_range(const Hull& hull, const std::vector<double>& head
     for (double fn : froude_numbers) {
       const double speed = fn * std::sqrt(g * hull.lpp());
       for (double ratio : wavelength_ratios) {
-        const double k = 2.0 * M_PI / (ratio * hull.lpp());
-        const double omega = std::abs(std::sqrt(g * k) - k * speed * std::cos(heading * M_PI / 180.0));
+        const double k = 2.0 * std::numbers::pi / (ratio * hull.lpp());
+        const double omega = std::abs(std::sqrt(g * k) - k * speed * std::cos(heading * std::numbers::pi / 180.0));
         r.min_omega = std::min(r.min_omega, omega);
         r.max_omega = std::max(r.max_omega, omega);
       }
@@ -34,7 +35,7 @@ std::vector<double> section_frequency_grid(const Hull& hull, const FrequencyGrid
   return hull_frequency_grid(hull.lpp(), hull.gravity());
 }
 
-SectionTableInput section_table_input(const Hull& hull, std::vector<double> omegas, IrregularFrequencyTreatment treatment,
+SectionTableInput section_table_input(const Hull& hull, std::vector<double> omegas, IrregularFrequencyMode treatment,
                                       CloseFitOptions options) {
   SectionTableInput in;
   for (const Strip& s : hull.strips()) {
@@ -44,11 +45,7 @@ SectionTableInput section_table_input(const Hull& hull, std::vector<double> omeg
   in.omegas = std::move(omegas);
   in.density = hull.water_density();
   in.gravity = hull.gravity();
-  switch (treatment) {
-    case IrregularFrequencyTreatment::lid: options.irregular = IrregularFrequencyMode::lid; break;
-    case IrregularFrequencyTreatment::interpolate: options.irregular = IrregularFrequencyMode::interpolate; break;
-    case IrregularFrequencyTreatment::none: options.irregular = IrregularFrequencyMode::none; break;
-  }
+  options.irregular = treatment;
   in.options = options;
   return in;
 }

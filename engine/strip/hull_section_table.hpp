@@ -23,7 +23,7 @@ EncounterRange encounter_range(const Hull& hull, const std::vector<double>& head
 std::vector<double> section_frequency_grid(const Hull& hull, const FrequencyGridRequest& request);
 
 // The interior sections of `hull` with `options.irregular` set from the treatment.
-SectionTableInput section_table_input(const Hull& hull, std::vector<double> omegas, IrregularFrequencyTreatment treatment,
+SectionTableInput section_table_input(const Hull& hull, std::vector<double> omegas, IrregularFrequencyMode treatment,
                                       CloseFitOptions options = {});
 
 }  // namespace seasweep::engine

@@ -1,13 +1,14 @@
 #include "engine/strip/strip_model.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "engine/errors.hpp"
 
 namespace seasweep::engine {
 
 double soding_surge_added_mass(double mass, double density, double lpp) {
-  const double denominator = M_PI * std::sqrt(density * lpp * lpp * lpp / mass) - 14.0;
+  const double denominator = std::numbers::pi * std::sqrt(density * lpp * lpp * lpp / mass) - 14.0;
   if (!(denominator > 0.0)) {
     throw ModelError("surge added mass", "Soding's formula M / (pi sqrt(rho L^3/M) - 14) needs rho L^3 / M > 19.9; found " +
                                              std::to_string(density * lpp * lpp * lpp / mass));

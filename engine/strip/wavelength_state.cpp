@@ -2,9 +2,10 @@
 
 #include <Eigen/LU>
 #include <cmath>
-#include <sstream>
+#include <numbers>
 
 #include "engine/errors.hpp"
+#include "engine/strip/message_number.hpp"
 
 namespace seasweep::engine {
 namespace {
@@ -27,15 +28,8 @@ std::pair<double, double> heading_cos_sin(double heading_deg) {
     constexpr double kCos[4] = {1.0, 0.0, -1.0, 0.0}, kSin[4] = {0.0, 1.0, 0.0, -1.0};
     return {kCos[q], kSin[q]};
   }
-  const double mu = heading_deg * M_PI / 180.0;
+  const double mu = heading_deg * std::numbers::pi / 180.0;
   return {std::cos(mu), std::sin(mu)};
-}
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
 }
 
 void solve3(const Matrix6cd& equations, const Vector6cd& force, const int (&modes)[3], Vector6cd& eta) {
@@ -74,7 +68,7 @@ std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const
     st.wavelength_ratio = ratios[w];
     st.speed = speed;
     IncidentWave& wave = st.wave;
-    wave.wavenumber = 2.0 * M_PI / (ratios[w] * model.lpp);
+    wave.wavenumber = 2.0 * std::numbers::pi / (ratios[w] * model.lpp);
     wave.wave_frequency = std::sqrt(g * wave.wavenumber);
     // P-frame: the wave-number vector is -k (cos mu, sin mu) (docs/theory/strip-theory.md §1).
     wave.kx = -wave.wavenumber * cos_mu;
@@ -86,8 +80,8 @@ std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const
     const double omega = wave.encounter_frequency, omega_nd = std::abs(omega) * omega_scale;
     st.low_frequency = omega_nd < options.low_encounter_frequency;
     if (omega_nd < options.minimum_encounter_frequency) {
-      warnings.push_back("lambda/L = " + number(ratios[w]) + ": |omega_e| sqrt(L/g) = " + number(omega_nd) + " is below " +
-                         number(options.minimum_encounter_frequency) +
+      warnings.push_back("lambda/L = " + message_number(ratios[w]) + ": |omega_e| sqrt(L/g) = " + message_number(omega_nd) + " is below " +
+                         message_number(options.minimum_encounter_frequency) +
                          "; the speed terms divide by omega_e, so this wavelength is not computed (NaN)");
       continue;
     }

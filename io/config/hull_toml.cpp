@@ -30,11 +30,11 @@ constexpr NamedModel kRollModels[] = {{"none", RollDampingModel::none},
 
 struct NamedTreatment {
   const char* name;
-  engine::IrregularFrequencyTreatment value;
+  engine::IrregularFrequencyMode value;
 };
-constexpr NamedTreatment kTreatments[] = {{"lid", engine::IrregularFrequencyTreatment::lid},
-                                          {"interpolate", engine::IrregularFrequencyTreatment::interpolate},
-                                          {"none", engine::IrregularFrequencyTreatment::none}};
+constexpr NamedTreatment kTreatments[] = {{"lid", engine::IrregularFrequencyMode::lid},
+                                          {"interpolate", engine::IrregularFrequencyMode::interpolate},
+                                          {"none", engine::IrregularFrequencyMode::none}};
 
 std::vector<int> to_ints(const std::vector<long long>& v) { return {v.begin(), v.end()}; }
 

@@ -1,6 +1,7 @@
 #include "io/config/sweep_config.hpp"
 
 #include <glob.h>
+#include <numbers>
 
 #include <algorithm>
 #include <cmath>
@@ -82,11 +83,11 @@ std::vector<double> read_axis(TomlTable& t, const std::string& key, bool positiv
   return v;
 }
 
-const char* treatment_name(engine::IrregularFrequencyTreatment t) {
+const char* treatment_name(engine::IrregularFrequencyMode t) {
   switch (t) {
-    case engine::IrregularFrequencyTreatment::lid: return "lid";
-    case engine::IrregularFrequencyTreatment::interpolate: return "interpolate";
-    case engine::IrregularFrequencyTreatment::none: return "none";
+    case engine::IrregularFrequencyMode::lid: return "lid";
+    case engine::IrregularFrequencyMode::interpolate: return "interpolate";
+    case engine::IrregularFrequencyMode::none: return "none";
   }
   return "lid";
 }
@@ -194,8 +195,8 @@ SweepConfig read_sweep_config(const std::string& path) {
       }
     }
     if (auto irr = n->string("irregular_frequencies", false)) {
-      for (auto t : {engine::IrregularFrequencyTreatment::lid, engine::IrregularFrequencyTreatment::interpolate,
-                     engine::IrregularFrequencyTreatment::none}) {
+      for (auto t : {engine::IrregularFrequencyMode::lid, engine::IrregularFrequencyMode::interpolate,
+                     engine::IrregularFrequencyMode::none}) {
         if (*irr == treatment_name(t)) c.irregular = t;
       }
       if (!c.irregular) n->problem("irregular_frequencies", "found '" + *irr + "'; expected \"lid\", \"interpolate\" or \"none\"");
@@ -207,15 +208,15 @@ SweepConfig read_sweep_config(const std::string& path) {
     }
     if (auto tol = n->number("roll_tolerance_deg", false)) {
       if (!(*tol > 0.0)) n->problem("roll_tolerance_deg", "expected a tolerance > 0 degrees");
-      c.solve_options.roll_tolerance = *tol * M_PI / 180.0;
+      c.solve_options.roll_tolerance = *tol * std::numbers::pi / 180.0;
     }
     if (auto est = n->number("roll_initial_estimate_deg", false)) {
-      const double bound = engine::kMaxRollAmplitudeRad * 180.0 / M_PI;
+      const double bound = engine::kMaxRollAmplitudeRad * 180.0 / std::numbers::pi;
       if (!(std::isfinite(*est) && *est > 0.0 && *est < bound)) {
         n->problem("roll_initial_estimate_deg", "found " + toml_number(*est) + "; expected a roll amplitude > 0 and < " +
                                                      toml_number(bound) + " degrees (the damping models' bound)");
       }
-      c.solve_options.roll_initial_estimate = *est * M_PI / 180.0;
+      c.solve_options.roll_initial_estimate = *est * std::numbers::pi / 180.0;
     }
     if (auto it = n->integer("roll_max_iterations", false)) {
       if (*it < 1) n->problem("roll_max_iterations", "expected at least 1");

@@ -40,7 +40,7 @@ struct SweepConfig {
   engine::CloseFitOptions section_options;
   engine::SolveOptions solve_options;
   std::optional<int> frequency_count;                                // overrides each hull's Data Card Set 21 count
-  std::optional<engine::IrregularFrequencyTreatment> irregular;       // overrides each hull's
+  std::optional<engine::IrregularFrequencyMode> irregular;       // overrides each hull's
   ModelOverrides model;  // [model]: overrides each hull's model switches, key by key
   std::string store;  // resolved relative to the config's folder
 };

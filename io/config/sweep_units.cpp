@@ -1,6 +1,7 @@
 #include "io/config/sweep_units.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "io/config/sweep_config.hpp"
 #include "io/config/toml_fields.hpp"
@@ -68,11 +69,11 @@ double froude_number_of_speed(double speed_m_s, double lpp, double gravity) {
 }
 
 double wavelength_ratio_of_period(double period_s, double lpp, double gravity) {
-  return gravity * period_s * period_s / (2.0 * M_PI) / lpp;
+  return gravity * period_s * period_s / (2.0 * std::numbers::pi) / lpp;
 }
 
 double wavelength_ratio_of_frequency(double omega_rad_s, double lpp, double gravity) {
-  return 2.0 * M_PI * gravity / (omega_rad_s * omega_rad_s) / lpp;
+  return 2.0 * std::numbers::pi * gravity / (omega_rad_s * omega_rad_s) / lpp;
 }
 
 void convert_user_axes(UserAxes& axes, const std::vector<SweepHull>& hulls, engine::ConditionMatrix& matrix,

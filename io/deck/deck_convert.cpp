@@ -201,7 +201,7 @@ engine::ShipModel ship_from_deck(const Ship& d, const std::string& file, const s
   o.frequency_grid = {d.nfr, d.omin, d.omax};
   // IRR = 2 asks for SMP's interpolation; IRR = 1 ("none exist") and blank get the lid, which is
   // exact where there are none and removes them where there are (docs/deck-format.md).
-  o.irregular_frequencies = d.irr == 2 ? engine::IrregularFrequencyTreatment::interpolate : engine::IrregularFrequencyTreatment::lid;
+  o.irregular_frequencies = d.irr == 2 ? engine::IrregularFrequencyMode::interpolate : engine::IrregularFrequencyMode::lid;
   o.print = d.prntop == "MIN" ? engine::PrintOption::min : engine::PrintOption::max;
 
   const double gravity = d.grav * u.length;
@@ -331,9 +331,9 @@ Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std
   d.omin = o.frequency_grid.min_nondimensional;
   d.omax = o.frequency_grid.max_nondimensional;
   switch (o.irregular_frequencies) {
-    case engine::IrregularFrequencyTreatment::lid: d.irr = std::nullopt; break;
-    case engine::IrregularFrequencyTreatment::interpolate: d.irr = 2; break;
-    case engine::IrregularFrequencyTreatment::none: d.irr = 1; break;
+    case engine::IrregularFrequencyMode::lid: d.irr = std::nullopt; break;
+    case engine::IrregularFrequencyMode::interpolate: d.irr = 2; break;
+    case engine::IrregularFrequencyMode::none: d.irr = 1; break;
   }
   d.ml = o.loads ? 2 : 1;
   d.iend = o.end_terms ? 1 : 2;

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string_view>
 
 #include "io/errors.hpp"
@@ -14,7 +15,7 @@ namespace {
 // Axis values (wave steepness, Froude number) come from the config: equal to rounding.
 constexpr double kAxisValueTolerance = 1e-9;
 
-double degrees(double radians) { return radians * 180.0 / M_PI; }
+double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 
 // (-180, 180]: atan2 gives [-180, 180]; -180 and 180 are the same phase.
 double principal(double deg) { return deg <= -180.0 ? deg + 360.0 : deg; }

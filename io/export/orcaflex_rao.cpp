@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 #include "io/export/export_support.hpp"
@@ -21,7 +22,7 @@ std::vector<OrcaFlexRaoRow> orcaflex_rao_rows(const StoredCondition& c, const st
     bool finite = std::isfinite(c.wave_frequency[w]) && c.wave_frequency[w] > 0.0;
     for (int j = 0; j < kModes; ++j) {
       // Rotations are stored per wave slope k zeta_a: times k for per unit amplitude (rad/m).
-      const double per_amplitude = j < 3 ? 1.0 : c.wavenumber[w] * 180.0 / M_PI;
+      const double per_amplitude = j < 3 ? 1.0 : c.wavenumber[w] * 180.0 / std::numbers::pi;
       row.rao[j] = kForwardPortSign[j] * per_amplitude * c.motion[w * kModes + j];
       finite = finite && std::isfinite(row.rao[j].real()) && std::isfinite(row.rao[j].imag());
     }
@@ -29,7 +30,7 @@ std::vector<OrcaFlexRaoRow> orcaflex_rao_rows(const StoredCondition& c, const st
       skipped.push_back(ratios[w]);
       continue;
     }
-    row.period_s = 2.0 * M_PI / c.wave_frequency[w];
+    row.period_s = 2.0 * std::numbers::pi / c.wave_frequency[w];
     rows.push_back(row);
   }
   return rows;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <numbers>
 #include <numeric>
 
 #include "io/errors.hpp"
@@ -40,7 +41,7 @@ bool all_finite(const std::vector<T>& v, std::size_t first, std::size_t count) {
 // rows of one period carry the same text (HydroDyn matches the .3 periods to the .1 ones).
 std::string period_field(double omega) {
   char b[32];
-  std::snprintf(b, sizeof b, "%15.8E", 2.0 * M_PI / omega);
+  std::snprintf(b, sizeof b, "%15.8E", 2.0 * std::numbers::pi / omega);
   return b;
 }
 std::string heading_field(double beta) {

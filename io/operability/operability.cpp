@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "engine/condition/point_motion.hpp"
 #include "io/errors.hpp"
@@ -11,7 +12,7 @@
 namespace seasweep::io {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 // Ochi's threshold velocity 12 ft/s for a 520 ft ship, Froude-scaled: 0.093 sqrt(g Lpp) (docs/theory/operability.md §4).
 constexpr double kOchiThresholdCoefficient = 0.093;
 
@@ -35,7 +36,7 @@ std::vector<double> transfer_squared(const StoredCondition& sc, const Criterion&
   std::vector<double> out(nw);
   engine::ShipPoint p = point;
   if (mirrored) p.y = -p.y;
-  const double mu = sc.condition.heading_deg * M_PI / 180.0;
+  const double mu = sc.condition.heading_deg * std::numbers::pi / 180.0;
   for (std::size_t w = 0; w < nw; ++w) {
     engine::Vector6cd stored;
     for (int j = 0; j < 6; ++j) stored(j) = sc.motion[w * 6 + static_cast<std::size_t>(j)];
@@ -159,7 +160,7 @@ OperabilityResult evaluate_operability(const StoreReader& store, const std::stri
               const engine::ResponseMoments mom = engine::response_moments(transfers[c], request.seas[q], speed, g);
               CriterionValue v{0.0, false, mom.m0, mom.m2e};
               // Up-crossings of the relative motion per hour: 3600 / (2 pi sqrt(m0 / m2)) (docs/theory/operability.md §4).
-              const double per_hour = 3600.0 / (2.0 * M_PI * std::sqrt(mom.m0 / mom.m2e));
+              const double per_hour = 3600.0 / (2.0 * std::numbers::pi * std::sqrt(mom.m0 / mom.m2e));
               const double vth = k.threshold_velocity >= 0.0 ? k.threshold_velocity
                                                              : kOchiThresholdCoefficient * std::sqrt(g * lpp);
               switch (k.quantity) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <sstream>
 
 namespace seasweep::io {
@@ -36,8 +37,8 @@ std::string escape(const std::string& s) {
   return o;
 }
 
-double px(double r, double phi) { return kCentreX + r * std::sin(phi * M_PI / 180.0); }
-double py(double r, double phi) { return kCentreY - r * std::cos(phi * M_PI / 180.0); }
+double px(double r, double phi) { return kCentreX + r * std::sin(phi * std::numbers::pi / 180.0); }
+double py(double r, double phi) { return kCentreY - r * std::cos(phi * std::numbers::pi / 180.0); }
 
 // Red (0) through amber (0.5) to green (1).
 std::string colour(double index) {

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "io/export/export_support.hpp"
 
@@ -12,7 +13,7 @@ namespace {
 
 constexpr const char* kModeNames[engine::kDegreesOfFreedom] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
-double lag_deg(std::complex<double> x) { return -std::arg(x) * 180.0 / M_PI; }
+double lag_deg(std::complex<double> x) { return -std::arg(x) * 180.0 / std::numbers::pi; }
 
 // The shortest text that reads back as the same double (std::to_chars).
 std::string shortest(double v) {

@@ -454,12 +454,6 @@ std::vector<std::string> read_strings(hid_t dataset, hid_t file_space, hid_t mem
   return out;
 }
 
-std::size_t product(const std::vector<hsize_t>& v) {
-  std::size_t n = 1;
-  for (hsize_t d : v) n *= static_cast<std::size_t>(d);
-  return n;
-}
-
 }  // namespace
 
 std::vector<std::string> read_all_strings(hid_t dataset, const Where& where) {
@@ -495,6 +489,12 @@ int file_descriptor(hid_t file, const Where& where) {
   check(H5Fget_vfd_handle(file, H5P_DEFAULT, &handle), where, "H5Fget_vfd_handle");
   if (handle == nullptr) throw StoreError(where.file, where.path, "the HDF5 driver gave no file descriptor");
   return *static_cast<int*>(handle);
+}
+
+std::size_t product(const std::vector<hsize_t>& v) {
+  std::size_t n = 1;
+  for (hsize_t d : v) n *= static_cast<std::size_t>(d);
+  return n;
 }
 
 }  // namespace seasweep::io::h5

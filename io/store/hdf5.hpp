@@ -9,6 +9,7 @@
 // read and written as a trailing dimension of length 2 (re, im), which is its layout in memory.
 #include <hdf5.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -115,6 +116,8 @@ Group create_group(hid_t loc, const std::string& name, const Where& where);
 Group open_group(hid_t loc, const std::string& name, const Where& where);
 Dataset open_dataset(hid_t loc, const std::string& name, const Where& where);
 std::vector<hsize_t> dataset_dims(hid_t dataset, const Where& where);
+// The number of elements of a dataset or slab of extent `dims`.
+std::size_t product(const std::vector<hsize_t>& dims);
 
 // Attributes. Text is a scalar fixed-length string (what netCDF-C writes for NC_CHAR).
 void write_attribute(hid_t obj, const std::string& name, const std::string& text, const Where& where);

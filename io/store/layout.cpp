@@ -46,12 +46,6 @@ std::size_t element_bytes(h5::ElementType t) {
   return 8;
 }
 
-std::size_t product(const std::vector<hsize_t>& v) {
-  std::size_t n = 1;
-  for (hsize_t d : v) n *= static_cast<std::size_t>(d);
-  return n;
-}
-
 h5::PropertyList dataset_create_plist(const h5::Where& w) {
   h5::PropertyList p(h5::check_id(H5Pcreate(H5P_DATASET_CREATE), w, "H5Pcreate(H5P_DATASET_CREATE)"));
   h5::check(H5Pset_attr_creation_order(p.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED), w,
@@ -271,7 +265,7 @@ class Creator {
     h5::Datatype ft = h5::file_type(type);
     h5::PropertyList dcpl = dataset_create_plist(w);
     set_fill(dcpl.get(), type, kNaN, w);
-    if (product(s) > 0) {
+    if (h5::product(s) > 0) {
       // Chunked (whole, up to kMaxChunkBytes) only to carry a Fletcher32 checksum: a flipped
       // byte in a section table or a position is then an error, not a silently wrong number.
       const std::vector<hsize_t> chunk = chunk_shape(s, 0, element_bytes(type));
@@ -302,7 +296,7 @@ class Creator {
       const std::vector<hsize_t> chunk = chunk_shape(s, scope_dims(v).size(), element_bytes(v.type));
       h5::check(H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()), w, "H5Pset_chunk");
       if (v.type != h5::ElementType::text &&
-          product(chunk) * element_bytes(v.type) >= kMinFilteredChunkBytes) {
+          h5::product(chunk) * element_bytes(v.type) >= kMinFilteredChunkBytes) {
         h5::check(H5Pset_shuffle(dcpl.get()), w, "H5Pset_shuffle");
         h5::check(H5Pset_deflate(dcpl.get(), kDeflateLevel), w, "H5Pset_deflate");
       }
@@ -347,7 +341,7 @@ class Creator {
     const std::size_t lead = scope_dims(v).size();
     std::vector<hsize_t> count(s.size(), 1);
     for (std::size_t i = lead; i < s.size(); ++i) count[i] = s[i];
-    if (product(count) == 0) return;
+    if (h5::product(count) == 0) return;
     for (const auto& [start, src] : slabs) {
       h5::Dataspace vspace = h5::simple_space(s, w);
       h5::check(
@@ -444,10 +438,10 @@ class Creator {
         auto it = lengths.find(dim);
         s.push_back(it != lengths.end() ? it->second : dimension_length(spec_, dim, hull));
       }
-      if (product(s) != a.values.size()) {
+      if (h5::product(s) != a.values.size()) {
         throw StoreError(file_, join(tpath, a.name),
                          "array has " + std::to_string(a.values.size()) + " values but its dimensions hold " +
-                             std::to_string(product(s)));
+                             std::to_string(h5::product(s)));
       }
       h5::Dataset d = plain_variable(g.get(), tpath, a.name, a.dims, scope, h5::ElementType::f64, a.units,
                                      a.long_name, hull, &s);

@@ -87,7 +87,7 @@ inline LoadsCase loads_case(engine::Hull hull, std::vector<engine::SectionMass> 
                          analysis, model};
   std::vector<double> grid = focused_frequency_grid(copy, headings, froude_numbers, ratios, frequencies);
   engine::SectionTable table = engine::build_section_table(
-      engine::section_table_input(copy, grid, engine::IrregularFrequencyTreatment::lid));
+      engine::section_table_input(copy, grid, engine::IrregularFrequencyMode::lid));
   engine::PreparedHull prepared = engine::make_prepared_hull(ship, std::move(table));
   return {std::move(ship), std::move(prepared), std::move(masses)};
 }

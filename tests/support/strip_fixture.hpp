@@ -30,7 +30,7 @@ inline SolvedHull wigley_case(const WigleyParticulars& w, int stations, int offs
   engine::ShipModel ship{"wigley", hull, mass, {}, {headings, froude_numbers, {50.0}, ratios}, analysis, model};
   std::vector<double> grid = focused_frequency_grid(hull, headings, froude_numbers, ratios, frequencies);
   engine::SectionTable table = engine::build_section_table(
-      engine::section_table_input(hull, grid, engine::IrregularFrequencyTreatment::lid, options));
+      engine::section_table_input(hull, grid, engine::IrregularFrequencyMode::lid, options));
   engine::PreparedHull prepared = engine::make_prepared_hull(ship, std::move(table));
   return {std::move(ship), std::move(prepared)};
 }

@@ -2,6 +2,7 @@
 // (docs/theory/point-motion.md §4): the ship follows the wave, so the relative motion vanishes and the points
 // move with the water surface.
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -35,7 +36,7 @@ TEST_P(LongWaves, RelativeMotionTendsToZeroAtEveryPoint) {
   const std::vector<double> ratios{kLongRatio, 2 * kLongRatio};
   const ConditionResult r = solve_condition(hull().prepared, {heading, fn, 50.0}, ratios);
   ASSERT_EQ(r.status, ConditionStatus::ok) << r.message;
-  const double mu = heading * M_PI / 180.0;
+  const double mu = heading * std::numbers::pi / 180.0;
   for (const ShipPoint& p : kPoints) {
     double relative[2];
     for (std::size_t w = 0; w < 2; ++w) {

@@ -4,6 +4,7 @@
 #include "engine/loads/section_diffraction.hpp"
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -25,9 +26,9 @@ TEST_P(GreenIdentity, DiffractionPotentialIntegratesToTheSectionalDiffractionFor
   const auto [heading_deg, ratio] = GetParam();
   const Hull hull = test::wigley_hull({}, 17, 9, 1025.0);
   const Station& st = hull.stations()[6];
-  const double g = 9.80665, rho = 1025.0, mu = heading_deg * M_PI / 180.0;
+  const double g = 9.80665, rho = 1025.0, mu = heading_deg * std::numbers::pi / 180.0;
   IncidentWave w;
-  w.wavenumber = 2.0 * M_PI / (ratio * hull.lpp());
+  w.wavenumber = 2.0 * std::numbers::pi / (ratio * hull.lpp());
   w.wave_frequency = std::sqrt(g * w.wavenumber);
   w.kx = -w.wavenumber * std::cos(mu);
   w.ky = -w.wavenumber * std::sin(mu);

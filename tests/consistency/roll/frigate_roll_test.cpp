@@ -3,6 +3,7 @@
 // jumps far above any credible roll amplitude; the old solver gave up after 2 evaluations and
 // stored roll/(k zeta_a) = 49.6 where the converged answer is about 4.3.
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -13,7 +14,7 @@ namespace seasweep::engine {
 namespace {
 
 const Condition kCase{120.0, 0.15, 30.0};
-const double kWaveSlope = M_PI / kCase.wave_steepness;
+const double kWaveSlope = std::numbers::pi / kCase.wave_steepness;
 
 std::vector<double> ratios() {  // tests/data/frigate-150/frigate-issue12.toml: 0.25 to 3.175, 40 values
   std::vector<double> r;
@@ -48,7 +49,7 @@ constexpr double kSameFixedPoint = 2.0 * kRollToleranceRad;
 TEST(FrigateRoll, ConvergesBelowTheBoundFromTheWaveSlope) {
   const ConditionResult r = solve_from(std::nullopt);
   std::printf("from the wave slope: %d evaluations, maximum %.4f deg, peak roll/(k zeta_a) %.4f\n", r.roll.iterations,
-              r.roll.max_roll_amplitude * 180 / M_PI, peak_roll_per_slope(r));
+              r.roll.max_roll_amplitude * 180 / std::numbers::pi, peak_roll_per_slope(r));
   ASSERT_TRUE(r.roll.converged) << r.message;
   EXPECT_NE(r.status, ConditionStatus::roll_not_converged);
   EXPECT_GT(r.status, ConditionStatus::not_computed) << r.message;
@@ -76,7 +77,7 @@ TEST(FrigateRoll, ReachesTheSameMaximumFromFiveStartingEstimates) {
   for (double start : {0.01, 0.1, 0.3, 0.5, 0.52}) {
     const ConditionResult r = solve_from(start);
     ASSERT_TRUE(r.roll.converged) << "start " << start << " rad: " << r.message;
-    std::printf("start %.2f rad: %d evaluations, maximum %.4f deg\n", start, r.roll.iterations, r.roll.max_roll_amplitude * 180 / M_PI);
+    std::printf("start %.2f rad: %d evaluations, maximum %.4f deg\n", start, r.roll.iterations, r.roll.max_roll_amplitude * 180 / std::numbers::pi);
     maxima.push_back(r.roll.max_roll_amplitude);
   }
   for (double m : maxima) EXPECT_NEAR(m, maxima[0], kSameFixedPoint);
@@ -110,7 +111,7 @@ TEST(FrigateRoll, NeverEvaluatesAboveTheBoundAndSaysWhenTheFixedPointLiesAbove) 
     if (s.computed) solve_vertical(s);
   }
   RollIterationOptions o;
-  o.upper_bound = 10.0 * M_PI / 180.0;  // below the 25.9 deg fixed point
+  o.upper_bound = 10.0 * std::numbers::pi / 180.0;  // below the 25.9 deg fixed point
   const RollIterationRecord r = iterate_roll(states, &*frigate().roll_damping, kWaveSlope, 0, o, warnings);
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.iterations, 2);  // the wave slope, then the bound

@@ -1,5 +1,6 @@
 // The quasi-linear roll iteration in beam seas on the Series 60 CB 0.70 parent (issue #5).
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 #include <cstring>
@@ -58,7 +59,7 @@ TEST(RollIteration, ConvergesToTheSameMaximumFromThreeStartingEstimates) {
     ASSERT_TRUE(r.roll.converged) << r.message;
     EXPECT_LE(r.roll.iterations, 15);
     std::printf("start %.2f rad: %d evaluations, max roll %.2f deg, B44eq %.3g N m s\n", start, r.roll.iterations,
-                r.roll.max_roll_amplitude * 180 / M_PI, r.roll.b44_equivalent);
+                r.roll.max_roll_amplitude * 180 / std::numbers::pi, r.roll.b44_equivalent);
     maxima.push_back(r.roll.max_roll_amplitude);
   }
   for (double m : maxima) EXPECT_NEAR(m, maxima[0], kRollTolerance);

@@ -1,6 +1,7 @@
 // Interpolation of the SectionTable against direct solves at off-grid frequencies, and its
 // extrapolation below the grid against direct solves there.
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <algorithm>
 #include <cmath>
@@ -92,7 +93,7 @@ TEST(SectionTableExtrapolation, MatchesDirectSolvesBelowTheGrid) {
   SectionTableInput input;
   HalfContour circle;  // radius 0.1 m, centre 0.3 m deep, from top to bottom on the centreplane
   for (int k = 0; k <= 16; ++k) {
-    const double t = M_PI * k / 16.0;
+    const double t = std::numbers::pi * k / 16.0;
     circle.push_back({0.1 * std::sin(t), -0.3 + 0.1 * std::cos(t)});
   }
   circle.front().y = circle.back().y = 0.0;
@@ -120,7 +121,7 @@ TEST(SectionTableExtrapolation, MatchesDirectSolvesBelowTheGrid) {
     const double beam = 2.0 * input.contours[s].front().y;
     const bool piercing = input.kinds[s] == SectionKind::surface_piercing;
     const double a33_slope_gap =
-        piercing ? std::abs((c1.coefficients.a33 - c0.coefficients.a33) / (u1 - u0) + 2.0 * kRho * beam * beam / M_PI) : 0.0;
+        piercing ? std::abs((c1.coefficients.a33 - c0.coefficients.a33) / (u1 - u0) + 2.0 * kRho * beam * beam / std::numbers::pi) : 0.0;
     for (double nondimensional : {0.1, 0.03, 0.01, 0.003}) {
       const double omega = nondimensional * std::sqrt(kG / kLpp);
       const double below = u0 - std::log(omega);
@@ -139,7 +140,7 @@ TEST(SectionTableExtrapolation, MatchesDirectSolvesBelowTheGrid) {
       const double heave_scale = exact.psi_heave.cwiseAbs().maxCoeff();
       for (Eigen::Index k = 0; k < exact.psi_heave.size(); ++k) {
         const double gap =
-            piercing ? std::abs((c1.psi_heave[k].real() - c0.psi_heave[k].real()) / (u1 - u0) + 2.0 * beam / M_PI) : 0.0;
+            piercing ? std::abs((c1.psi_heave[k].real() - c0.psi_heave[k].real()) / (u1 - u0) + 2.0 * beam / std::numbers::pi) : 0.0;
         EXPECT_LT(std::abs(got.psi_heave[k] - exact.psi_heave[k]),
                   kSlopeBoundMargin * gap * below + kAddedMassTolerance * heave_scale)
             << where << " panel " << k;

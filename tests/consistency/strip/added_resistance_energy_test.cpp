@@ -2,6 +2,7 @@
 // the speed-corrected sectional damping absorbs from the ship's own motion equals the power of the
 // strip-theory radiation forces of the equations of motion, and R_aw vanishes in long waves.
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -111,8 +112,8 @@ TEST(AddedResistance, IsTheRadiatedEnergyPerEncounterPeriodOverTheDistanceTheWav
   const std::vector<WavelengthState> states = test::solved_states(h.prepared, {150.0, 0.3, 50.0}, {1.2});
   const WavelengthState& st = states[0];
   const AddedResistance r = gerritsma_beukelman(st, h.prepared.model, sectional_mean_drafts(h.ship.hull));
-  const double period = 2.0 * M_PI / st.wave.encounter_frequency;
-  const double lambda = 2.0 * M_PI / st.wave.wavenumber, cos_mu = std::cos(150.0 * M_PI / 180.0);
+  const double period = 2.0 * std::numbers::pi / st.wave.encounter_frequency;
+  const double lambda = 2.0 * std::numbers::pi / st.wave.wavenumber, cos_mu = std::cos(150.0 * std::numbers::pi / 180.0);
   EXPECT_GT(r.radiated_power, 0.0);
   EXPECT_NEAR(r.force * lambda / -cos_mu, r.radiated_power * period,
               kPowerTolerance * r.radiated_power * period);

@@ -1,5 +1,6 @@
 // Following seas: omega_e passes through zero and changes sign (docs/theory/strip-theory.md §1).
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -12,7 +13,7 @@ namespace {
 
 constexpr double kFroude = 0.3;
 // omega_e = omega_0 (1 - omega_0 V / g) vanishes at lambda/L = 2 pi Fn^2.
-const double kZeroCrossing = 2.0 * M_PI * kFroude * kFroude;
+const double kZeroCrossing = 2.0 * std::numbers::pi * kFroude * kFroude;
 
 TEST(FollowingSeas, FlagLowEncounterFrequenciesAndNeverReturnAnUnexplainedNan) {
   std::vector<double> ratios;
@@ -47,7 +48,7 @@ TEST(FollowingSeas, NegativeEncounterFrequencyIsTheConjugateOfThePositiveProblem
   const test::SolvedHull h = test::wigley_case({}, 15, 9, {0.0}, {kFroude}, {0.4}, 16);
   const double g = h.prepared.model.gravity, speed = kFroude * std::sqrt(g * h.prepared.model.lpp);
   IncidentWave wave;
-  wave.wavenumber = 2.0 * M_PI / (0.4 * h.prepared.model.lpp);
+  wave.wavenumber = 2.0 * std::numbers::pi / (0.4 * h.prepared.model.lpp);
   wave.wave_frequency = std::sqrt(g * wave.wavenumber);
   wave.kx = -wave.wavenumber * std::cos(0.5);
   wave.ky = -wave.wavenumber * std::sin(0.5);

@@ -1,5 +1,6 @@
 // Long-wave limits of the motions (docs/theory/strip-theory.md §8.4-8.5): the ship follows the wave.
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -31,7 +32,7 @@ const test::SolvedHull& hull() {
 }
 
 std::complex<double> mode(const ConditionResult& r, std::size_t w, int j) { return r.motion[w * kDegreesOfFreedom + j]; }
-double lag_deg(std::complex<double> x) { return -std::arg(x) * 180.0 / M_PI; }
+double lag_deg(std::complex<double> x) { return -std::arg(x) * 180.0 / std::numbers::pi; }
 
 class HeadSeas : public ::testing::TestWithParam<double> {};
 

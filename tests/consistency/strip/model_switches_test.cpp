@@ -33,7 +33,7 @@ test::SolvedHull wigley(double zg_minus_zb, const ModelOptions& model, const std
   const std::vector<double> headings{180.0}, ratios{kLongRatio};
   ShipModel ship{"wigley", hull, mass, {}, {headings, froude_numbers, {50.0}, ratios}, {}, model};
   SectionTable table = build_section_table(section_table_input(
-      hull, test::focused_frequency_grid(hull, headings, froude_numbers, ratios, 30), IrregularFrequencyTreatment::lid, {}));
+      hull, test::focused_frequency_grid(hull, headings, froude_numbers, ratios, 30), IrregularFrequencyMode::lid, {}));
   PreparedHull prepared = make_prepared_hull(ship, std::move(table));
   return {std::move(ship), std::move(prepared)};
 }

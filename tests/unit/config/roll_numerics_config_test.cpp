@@ -1,5 +1,6 @@
 // The roll-iteration keys of a sweep config's [numerics] table (docs/sweep-config.md).
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 #include <fstream>
@@ -35,16 +36,16 @@ std::string error_of(const std::string& path) {
 TEST(RollNumericsConfig, DefaultsToAHundredthOfADegreeAndNoStartingEstimate) {
   testing::TempDir dir;
   const SweepConfig c = read_sweep_config(config_with(dir, ""));
-  EXPECT_NEAR(c.solve_options.roll_tolerance, 0.01 * M_PI / 180.0, kConversion);
+  EXPECT_NEAR(c.solve_options.roll_tolerance, 0.01 * std::numbers::pi / 180.0, kConversion);
   EXPECT_FALSE(c.solve_options.roll_initial_estimate.has_value());
 }
 
 TEST(RollNumericsConfig, ReadsSmpsOneDegreeRuleAndAStartingEstimate) {
   testing::TempDir dir;
   const SweepConfig c = read_sweep_config(config_with(dir, "roll_tolerance_deg = 1\nroll_initial_estimate_deg = 20\n"));
-  EXPECT_NEAR(c.solve_options.roll_tolerance, M_PI / 180.0, kConversion);
+  EXPECT_NEAR(c.solve_options.roll_tolerance, std::numbers::pi / 180.0, kConversion);
   ASSERT_TRUE(c.solve_options.roll_initial_estimate.has_value());
-  EXPECT_NEAR(*c.solve_options.roll_initial_estimate, 20.0 * M_PI / 180.0, kConversion);
+  EXPECT_NEAR(*c.solve_options.roll_initial_estimate, 20.0 * std::numbers::pi / 180.0, kConversion);
 }
 
 TEST(RollNumericsConfig, RefusesAStartingEstimateThatIsNotPositiveOrNotBelowTheBound) {

@@ -3,6 +3,7 @@
 #include "io/config/sweep_units.hpp"
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 #include <fstream>
@@ -50,7 +51,7 @@ TEST(SweepUnits, TwentyKnotsOnA122MetreShipIsFroudeNumberPoint298) {
 TEST(SweepUnits, ATenSecondWaveIsTheTextbookDeepWaterWavelength) {
   const double ratio = wavelength_ratio_of_period(10.0, kSeries60Lpp, kGravity);
   EXPECT_NEAR(ratio * kSeries60Lpp, 1.5608 * 100.0, kFiveDigits * 156.08);
-  EXPECT_NEAR(wavelength_ratio_of_frequency(2.0 * M_PI / 10.0, kSeries60Lpp, kGravity), ratio,
+  EXPECT_NEAR(wavelength_ratio_of_frequency(2.0 * std::numbers::pi / 10.0, kSeries60Lpp, kGravity), ratio,
               kRoundOff * ratio)
       << "omega = 2 pi / T gives the same wavelength";
 }
@@ -65,7 +66,7 @@ TEST(SweepUnits, AConfigInKnotsAndPeriodsStoresFroudeNumbersAndRatiosAndKeepsThe
   ASSERT_EQ(c.matrix.wavelength_ratios.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
     const double t = c.user_axes.wavelengths[i];
-    EXPECT_NEAR(c.matrix.wavelength_ratios[i], kGravity * t * t / (2.0 * M_PI) / kSeries60Lpp,
+    EXPECT_NEAR(c.matrix.wavelength_ratios[i], kGravity * t * t / (2.0 * std::numbers::pi) / kSeries60Lpp,
                 kRoundOff * 2.0);
   }
   EXPECT_EQ(c.user_axes.speed, SpeedUnit::knots);
@@ -79,8 +80,8 @@ TEST(SweepUnits, MetresPerSecondAndFrequenciesConvertToo) {
   const SweepConfig c = read_sweep_config(
       config_with(dir, kSeries60, "speeds_m_s = [5.0]\nwave_frequencies_rad_s = [0.5, 1.0]\n"));
   EXPECT_NEAR(c.matrix.froude_numbers[0], 5.0 / std::sqrt(kGravity * kSeries60Lpp), kRoundOff);
-  EXPECT_NEAR(c.matrix.wavelength_ratios[0], 2.0 * M_PI * kGravity / 0.25 / kSeries60Lpp, kRoundOff * 2.0);
-  EXPECT_NEAR(c.matrix.wavelength_ratios[1], 2.0 * M_PI * kGravity / kSeries60Lpp, kRoundOff);
+  EXPECT_NEAR(c.matrix.wavelength_ratios[0], 2.0 * std::numbers::pi * kGravity / 0.25 / kSeries60Lpp, kRoundOff * 2.0);
+  EXPECT_NEAR(c.matrix.wavelength_ratios[1], 2.0 * std::numbers::pi * kGravity / kSeries60Lpp, kRoundOff);
 }
 
 TEST(SweepUnits, FroudeNumbersAndRatiosLeaveTheUserAxesEmpty) {

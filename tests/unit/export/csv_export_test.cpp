@@ -1,6 +1,7 @@
 #include "io/export/csv_export.hpp"
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 #include <cstdlib>
@@ -105,7 +106,7 @@ TEST_F(CsvExportTest, GivesTheStoredDoubleBackExactlyWithItsPhaseLag) {
   EXPECT_EQ(std::strtod(csv.at(row, "wavelength_ratio").c_str(), nullptr), 1.0);
   EXPECT_EQ(std::strtod(csv.at(row, "amplitude").c_str(), nullptr), std::abs(x));
   // Phase lag = -arg X: a positive imaginary part leads, a negative lag.
-  EXPECT_NEAR(std::strtod(csv.at(row, "phase_lag_deg").c_str(), nullptr), -std::arg(x) * 180.0 / M_PI, 1e-12);
+  EXPECT_NEAR(std::strtod(csv.at(row, "phase_lag_deg").c_str(), nullptr), -std::arg(x) * 180.0 / std::numbers::pi, 1e-12);
   EXPECT_EQ(csv.at(row, "unit"), "1 (per k zeta_a)");
   EXPECT_EQ(csv.at(row, "status"), "ok");
 }

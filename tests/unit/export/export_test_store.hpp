@@ -5,6 +5,7 @@
 // kFailedCondition is committed as a numerical failure and kPendingCondition is not written.
 #include <cmath>
 #include <complex>
+#include <numbers>
 #include <string>
 
 #include "io/store/reader.hpp"
@@ -78,11 +79,11 @@ inline engine::ConditionResult export_test_result(const io::StoreSpec& spec, std
   const double speed = spec.froude_numbers[c.froude] * std::sqrt(kTestGravity * kTestLpp);
   const double nan = std::nan("");
   for (std::size_t w = 0; w < spec.wavelength_ratios.size(); ++w) {
-    const double k = 2.0 * M_PI / (spec.wavelength_ratios[w] * kTestLpp);
+    const double k = 2.0 * std::numbers::pi / (spec.wavelength_ratios[w] * kTestLpp);
     const double omega = std::sqrt(kTestGravity * k);
     r.wave_frequency.push_back(omega);
     r.wavenumber.push_back(k);
-    r.encounter_frequency.push_back(omega - k * speed * std::cos(r.condition.heading_deg * M_PI / 180.0));
+    r.encounter_frequency.push_back(omega - k * speed * std::cos(r.condition.heading_deg * std::numbers::pi / 180.0));
     r.low_encounter_frequency.push_back(0);
     for (int j = 0; j < 6; ++j)
       r.motion.push_back(r.status == engine::ConditionStatus::ok ? test_motion(id, w, j) : nan);

@@ -1,6 +1,7 @@
 #include "io/export/rao_table_export.hpp"
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <set>
 #include <sstream>
@@ -92,9 +93,9 @@ TEST_F(RaoTableTest, GivesRotationsInDegreesPerMetreInForwardPortAxesWithPhaseLa
   const std::vector<double> ratios = {0.5, 1.0, 2.0};
   for (std::size_t w = 0; w < 3; ++w) {
     const std::vector<double>& row = t[1].rows[w];  // heading 90 (condition id 4), shortest period first
-    const double k = 2.0 * M_PI / (ratios[w] * testing::kTestLpp);
+    const double k = 2.0 * std::numbers::pi / (ratios[w] * testing::kTestLpp);
     for (int j = 0; j < 6; ++j) {
-      const double to_deg = j < 3 ? 1.0 : k * 180.0 / M_PI;
+      const double to_deg = j < 3 ? 1.0 : k * 180.0 / std::numbers::pi;
       const std::complex<double> x = kForwardPortSign[j] * to_deg * testing::test_motion(4, w, j);
       EXPECT_NEAR(row[1 + 2 * j], std::abs(x), kTableRelativeTolerance * std::abs(x)) << j;
       EXPECT_NEAR(row[2 + 2 * j], phase_lag_deg(x), kPhaseTolerance) << j;

@@ -1,6 +1,7 @@
 #include "io/export/wamit_export.hpp"
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <sstream>
 
@@ -34,7 +35,7 @@ std::vector<std::vector<double>> rows_of(const std::string& text) {
 
 double omega_of(std::size_t w) {
   const double ratios[] = {0.5, 1.0, 2.0};
-  return std::sqrt(kTestGravity * 2.0 * M_PI / (ratios[w] * testing::kTestLpp));
+  return std::sqrt(kTestGravity * 2.0 * std::numbers::pi / (ratios[w] * testing::kTestLpp));
 }
 
 class WamitExportTest : public ::testing::Test {
@@ -59,10 +60,10 @@ TEST_F(WamitExportTest, NormalisesAddedMassAndDampingWithUlenOne) {
   for (const auto& r : rows) {
     ASSERT_EQ(r.size(), 5u);
     const std::size_t w =
-        r[0] > 2.0 * M_PI / omega_of(1) * 1.0001 ? 2 : (r[0] < 2.0 * M_PI / omega_of(1) * 0.9999 ? 0 : 1);
+        r[0] > 2.0 * std::numbers::pi / omega_of(1) * 1.0001 ? 2 : (r[0] < 2.0 * std::numbers::pi / omega_of(1) * 0.9999 ? 0 : 1);
     const int i = static_cast<int>(r[1]) - 1, j = static_cast<int>(r[2]) - 1;
     const double sign = kSign[i] * kSign[j];
-    EXPECT_NEAR(r[0], 2.0 * M_PI / omega_of(w), 1e-7 * r[0]);
+    EXPECT_NEAR(r[0], 2.0 * std::numbers::pi / omega_of(w), 1e-7 * r[0]);
     const double a = sign * testing::test_added_mass(w, i, j) / kTestDensity;
     const double b = sign * testing::test_damping(w, i, j) / (kTestDensity * omega_of(w));
     EXPECT_NEAR(r[3], a, kFileRelativeTolerance * std::abs(a)) << i << j;
@@ -100,14 +101,14 @@ TEST_F(WamitExportTest, WritesExcitationOverRhoGWithThePhaseAsALead) {
     ASSERT_EQ(r.size(), 7u);
     const std::size_t heading = r[1] == 180.0 ? 0 : 1;
     const std::size_t w =
-        r[0] > 2.0 * M_PI / omega_of(1) * 1.0001 ? 2 : (r[0] < 2.0 * M_PI / omega_of(1) * 0.9999 ? 0 : 1);
+        r[0] > 2.0 * std::numbers::pi / omega_of(1) * 1.0001 ? 2 : (r[0] < 2.0 * std::numbers::pi / omega_of(1) * 0.9999 ? 0 : 1);
     const int i = static_cast<int>(r[2]) - 1;
     const std::complex<double> x =
         kSign[i] * testing::test_excitation(heading, w, i) / (kTestDensity * kTestGravity);
     EXPECT_NEAR(r[5], x.real(), kFileRelativeTolerance * std::abs(x));
     EXPECT_NEAR(r[6], x.imag(), kFileRelativeTolerance * std::abs(x));
     EXPECT_NEAR(r[3], std::abs(x), kFileRelativeTolerance * std::abs(x));
-    EXPECT_NEAR(r[4], std::arg(x) * 180.0 / M_PI, 1e-5);
+    EXPECT_NEAR(r[4], std::arg(x) * 180.0 / std::numbers::pi, 1e-5);
   }
 }
 
@@ -119,10 +120,10 @@ TEST_F(WamitExportTest, WritesRotationalRaosPerUnitAmplitudeInWamitAxes) {
   for (const auto& r : rows) {
     const std::size_t heading = r[1] == 180.0 ? 0 : 1;
     const std::size_t w =
-        r[0] > 2.0 * M_PI / omega_of(1) * 1.0001 ? 2 : (r[0] < 2.0 * M_PI / omega_of(1) * 0.9999 ? 0 : 1);
+        r[0] > 2.0 * std::numbers::pi / omega_of(1) * 1.0001 ? 2 : (r[0] < 2.0 * std::numbers::pi / omega_of(1) * 0.9999 ? 0 : 1);
     const int i = static_cast<int>(r[2]) - 1;
     const std::size_t id = (heading * 2 + 0) * 2 + 0;  // Fn 0, steepness 50
-    const double k = 2.0 * M_PI / (ratios[w] * testing::kTestLpp);
+    const double k = 2.0 * std::numbers::pi / (ratios[w] * testing::kTestLpp);
     const std::complex<double> x = kSign[i] * (i < 3 ? 1.0 : k) * testing::test_motion(id, w, i);
     EXPECT_NEAR(r[5], x.real(), kFileRelativeTolerance * std::abs(x)) << i;
     EXPECT_NEAR(r[6], x.imag(), kFileRelativeTolerance * std::abs(x)) << i;

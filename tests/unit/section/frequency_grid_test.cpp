@@ -1,6 +1,7 @@
 #include "engine/section/frequency_grid.hpp"
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -36,7 +37,7 @@ TEST(HullFrequencyGrid, SpansTheFixedNondimensionalRangeGeometrically) {
 
 TEST(HullFrequencyGrid, CoversHeadSeasAtLambdaOverLOfTwoTenthsAndFroudeNumberPointFourFive) {
   // omega_e' = omega' + Fn omega'^2 with omega'^2 = 2 pi L / lambda.
-  const double w = std::sqrt(2.0 * M_PI / 0.2);
+  const double w = std::sqrt(2.0 * std::numbers::pi / 0.2);
   EXPECT_LE(w + 0.45 * w * w, kHighestNondimensionalFrequency);
 }
 

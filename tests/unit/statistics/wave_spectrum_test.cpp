@@ -2,6 +2,7 @@
 #include "engine/statistics/wave_spectrum.hpp"
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -46,10 +47,10 @@ TEST(WaveSpectrum, TheSecondMomentAtZeroSpeedIsTheBretschneiderClosedForm) {
   // m2 = Hs^2/16 wp^2 sqrt(5 pi / 4): int x^2 5 x^-5 exp(-5/4 x^-4) dx = (5/4)^(1/2) Gamma(1/2).
   const auto omega = frequencies(0.05, 200.0, 400);
   const SeaState sea{SpectrumKind::bretschneider, 4.0, 10.0, 1.0};
-  const double wp = 2.0 * M_PI / sea.tp;
+  const double wp = 2.0 * std::numbers::pi / sea.tp;
   const ResponseMoments m =
       response_moments({{omega, std::vector<double>(omega.size(), 1.0), 90.0, 1.0}}, sea, 5.0, kGravity);
-  EXPECT_NEAR(m.m2e / (sea.hs * sea.hs / 16.0 * wp * wp * std::sqrt(5.0 * M_PI / 4.0)), 1.0, kM2Tolerance);
+  EXPECT_NEAR(m.m2e / (sea.hs * sea.hs / 16.0 * wp * wp * std::sqrt(5.0 * std::numbers::pi / 4.0)), 1.0, kM2Tolerance);
 }
 
 TEST(WaveSpectrum, FollowingSeasIntegrateThroughZeroEncounterFrequency) {
@@ -57,7 +58,7 @@ TEST(WaveSpectrum, FollowingSeasIntegrateThroughZeroEncounterFrequency) {
   // integral of omega_e^2 S over the absolute frequency, here against Simpson's rule on 2e5 intervals.
   const auto omega = frequencies(0.2, 3.0, 60);
   const SeaState sea{SpectrumKind::jonswap, 2.0, 6.0, 3.3};
-  const double wp = 2.0 * M_PI / sea.tp, speed = kGravity / wp;
+  const double wp = 2.0 * std::numbers::pi / sea.tp, speed = kGravity / wp;
   const std::vector<DirectionalTransfer> unit{{omega, std::vector<double>(omega.size(), 1.0), 0.0, 1.0}};
   const ResponseMoments still = response_moments(unit, sea, 0.0, kGravity);
   const ResponseMoments moving = response_moments(unit, sea, speed, kGravity);

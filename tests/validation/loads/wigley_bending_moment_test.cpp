@@ -4,6 +4,7 @@
 // lambda/L = 1 and decay in long and short waves), writes it to a CSV for the plot
 // (scripts/python/validation/plot_wigley_bending_moment.py), and times the loads and pressures.
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <chrono>
 #include <cmath>
@@ -48,7 +49,7 @@ TEST(WigleyOneMidshipBendingMoment, HasOneHumpNearTheShipLengthAndIsWrittenForTh
       const SectionalLoads loads = sectional_loads(m, hull, c.prepared.table, c.masses, s);
       v5.push_back(std::abs(loads.cuts[mid](kVerticalBending)) / scale);
       csv << fn << ',' << s.wavelength_ratio << ',' << v5.back() << ','
-          << -std::arg(loads.cuts[mid](kVerticalBending)) * 180.0 / M_PI << '\n';
+          << -std::arg(loads.cuts[mid](kVerticalBending)) * 180.0 / std::numbers::pi << '\n';
     }
     const auto t2 = std::chrono::steady_clock::now();
     for (const WavelengthState& s : states) (void)hull_pressures(m, hull, c.prepared.table, s, points);
