@@ -120,6 +120,20 @@ class SweepEndToEnd(unittest.TestCase):
         self.assertIn("config", p.stderr)
         self.assertIn("--force", p.stderr)
 
+    def test_a_resume_with_other_axes_is_refused_without_advising_force_and_with_it(self):
+        changed = st.write_config(self.dir, ["wigley-1.toml", "series60-cb070.toml"], froude=(0.0, 0.25), steepness=(50.0,),
+                                  frequency_count=32, name="other-axes.toml")
+        copy = os.path.join(self.dir, "axes.h5")
+        shutil.copy(self.one, copy)
+        p = st.run(["sweep", changed, "--out", copy, "--resume"], check=False)
+        self.assertEqual(p.returncode, 3, p.stderr)
+        self.assertIn("the Froude numbers differ", p.stderr)
+        self.assertIn("not even with --force", p.stderr)
+        self.assertNotIn("--force resumes anyway", p.stderr)
+        forced = st.run(["sweep", changed, "--out", copy, "--resume", "--force"], check=False)
+        self.assertEqual(forced.returncode, 3, forced.stderr)
+        self.assertIn("the Froude numbers differ", forced.stderr)
+
     def test_inspect_reports_every_condition_done(self):
         import json
         p = st.run(["inspect", self.one, "--json"])
