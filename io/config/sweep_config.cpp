@@ -1,12 +1,12 @@
 #include "io/config/sweep_config.hpp"
 
 #include <glob.h>
-#include <numbers>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <numbers>
 #include <set>
 
 #include "io/config/decimal_range.hpp"
@@ -107,6 +107,20 @@ void check_hull_outputs(const SweepConfig& c, TomlProblems& problems) {
       problems.add(h.file + ": hull '" + h.name + "': " + std::to_string(*n) + " grid frequencies (Data Card Set 21 NFR; "
                    "options.frequency_count in TOML); expected at most " + std::to_string(kMaxFrequencyCount) +
                    " (kMaxFrequencyCount, docs/sweep-config.md \"Limits\")");
+    }
+    // Option 2's totals B2, B3 are per Froude number of the hull file (Set 32), matched exactly as
+    // solve_condition matches them: another Fn would fail every condition of the hull, after its
+    // section table is built.
+    if (h.ship.model.roll_damping.model == engine::RollDampingModel::smp_option2) {
+      const std::vector<double>& own = h.ship.model.conditions.froude_numbers;
+      std::string listed;
+      for (double fn : own) listed += (listed.empty() ? "" : ", ") + toml_number(fn);
+      for (double fn : c.matrix.froude_numbers) {
+        if (std::find(own.begin(), own.end(), fn) != own.end()) continue;
+        problems.add(h.file + ": hull '" + h.name + "': viscous roll damping Option 2 (IDAMP = 2; roll_damping = \"smp-option2\" in "
+                     "TOML) gives B2, B3 per Froude number of the hull file (Data Card Sets 19 and 32: Fn = " + listed +
+                     "); the sweep's Froude number " + toml_number(fn) + " is not one of them");
+      }
     }
     if (c.outputs.pressures && h.ship.model.options.pressure_sections.empty()) {
       problems.add(h.file + ": hull '" + h.name + "': outputs.pressures needs the sections to evaluate (Data Card Set 29 STPR; "

@@ -2,9 +2,9 @@
 // (docs/theory/point-motion.md §4): the ship follows the wave, so the relative motion vanishes and the points
 // move with the water surface.
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cmath>
+#include <numbers>
 
 #include "engine/condition/point_motion.hpp"
 #include "tests/support/strip_fixture.hpp"

@@ -4,9 +4,9 @@
 #include "engine/loads/section_diffraction.hpp"
 
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cmath>
+#include <numbers>
 
 #include "tests/support/sample_hulls.hpp"
 

@@ -3,9 +3,9 @@
 // jumps far above any credible roll amplitude; the old solver gave up after 2 evaluations and
 // stored roll/(k zeta_a) = 49.6 where the converged answer is about 4.3.
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cmath>
+#include <numbers>
 
 #include "engine/condition/solve_condition.hpp"
 #include "io/config/hull_toml.hpp"

@@ -1,9 +1,9 @@
 // The quasi-linear roll iteration in beam seas on the Series 60 CB 0.70 parent (issue #5).
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cmath>
 #include <cstring>
+#include <numbers>
 
 #include "engine/condition/solve_condition.hpp"
 #include "io/config/hull_toml.hpp"

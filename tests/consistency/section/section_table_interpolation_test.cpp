@@ -1,11 +1,11 @@
 // Interpolation of the SectionTable against direct solves at off-grid frequencies, and its
 // extrapolation below the grid against direct solves there.
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <tuple>
 #include <utility>

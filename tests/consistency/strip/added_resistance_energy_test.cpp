@@ -2,9 +2,9 @@
 // the speed-corrected sectional damping absorbs from the ship's own motion equals the power of the
 // strip-theory radiation forces of the equations of motion, and R_aw vanishes in long waves.
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cmath>
+#include <numbers>
 
 #include "engine/strip/added_resistance.hpp"
 #include "tests/support/loads_fixture.hpp"

@@ -1,8 +1,8 @@
 // Following seas: omega_e passes through zero and changes sign (docs/theory/strip-theory.md §1).
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cmath>
+#include <numbers>
 
 #include "engine/strip/exciting_forces.hpp"
 #include "engine/strip/radiation_coefficients.hpp"

@@ -1,8 +1,8 @@
 // Long-wave limits of the motions (docs/theory/strip-theory.md §8.4-8.5): the ship follows the wave.
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cmath>
+#include <numbers>
 
 #include "tests/support/strip_fixture.hpp"
 

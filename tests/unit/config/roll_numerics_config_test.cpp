@@ -1,9 +1,9 @@
 // The roll-iteration keys of a sweep config's [numerics] table (docs/sweep-config.md).
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 
 #include "io/config/sweep_config.hpp"
 #include "io/errors.hpp"

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "io/config/sweep_config.hpp"
@@ -147,6 +148,35 @@ TEST(SweepConfigErrors, BadRangeTablesAreRefused) {
   expect_refused(with_condition(axis, "{ start = 0.5, stop = 3.0, count = 0 }"), "expected count >= 2");
   expect_refused(with_condition(axis, "{ start = 0.5, stop = 3.0, count = 1 }"), "expected count >= 2");
   expect_refused(with_condition(axis, "{ start = 0.5, stop = 3.0, step = 0.5, by = 1 }"), "by: unknown key");
+}
+
+// Series 60 with SMP's Option 2 roll damping: B2, B3 for the file's Froude numbers 0 and 0.2 (Set 32).
+std::string option2_hull(const testing::TempDir& dir) {
+  std::ifstream in(kSeries60);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string none = "roll_damping = \"none\"";
+  text.replace(text.find(none), none.size(), "roll_damping = \"smp-option2\"");
+  text += "\n[viscous_roll_damping]\n";
+  for (int fn = 0; fn < 2; ++fn) text += "[[viscous_roll_damping.totals_per_froude]]\nlinear_N_m_s = 1.0e6\nquadratic_N_m_s2 = 0.0\n";
+  const std::string path = dir.file("series60-option2.toml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(SweepConfigErrors, AnOption2HullAtAFroudeNumberNotInItsFileIsRefused) {
+  testing::TempDir dir;
+  const std::string hull = option2_hull(dir);
+  Parts p;
+  p.sweep = "hulls = [\"" + hull + "\"]\n";
+  p.conditions = "headings_deg = [180.0]\nfroude_numbers = [0.2, 0.25]\nwave_steepness = [50.0]\nwavelength_ratios = [1.0]\n";
+  const std::string m = error_of(text_of(p));
+  EXPECT_NE(m.find(hull + ": hull '"), std::string::npos) << m;
+  EXPECT_NE(m.find("Option 2"), std::string::npos) << m;
+  EXPECT_NE(m.find("Fn = 0.0, 0.2"), std::string::npos) << m;
+  EXPECT_NE(m.find("Froude number 0.25 is not one of them"), std::string::npos) << m;
+  EXPECT_EQ(m.find("Froude number 0.2 is"), std::string::npos) << m;  // 0.2 is the file's own
+  p.conditions = "headings_deg = [180.0]\nfroude_numbers = [0.2]\nwave_steepness = [50.0]\nwavelength_ratios = [1.0]\n";
+  EXPECT_NO_THROW(read_sweep_config(write(dir, text_of(p))));
 }
 
 TEST(SweepConfigErrors, SwitchingMotionsOffIsRefused) {

@@ -3,10 +3,10 @@
 #include "io/config/sweep_units.hpp"
 
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 
 #include "io/config/sweep_config.hpp"
 #include "io/errors.hpp"

@@ -1,10 +1,10 @@
 #include "io/export/csv_export.hpp"
 
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cmath>
 #include <cstdlib>
+#include <numbers>
 #include <sstream>
 
 #include "io/errors.hpp"

@@ -1,8 +1,8 @@
 #include "io/export/rao_table_export.hpp"
 
 #include <gtest/gtest.h>
-#include <numbers>
 
+#include <numbers>
 #include <set>
 #include <sstream>
 

@@ -1,8 +1,8 @@
 #include "io/export/wamit_export.hpp"
 
 #include <gtest/gtest.h>
-#include <numbers>
 
+#include <numbers>
 #include <sstream>
 
 #include "io/errors.hpp"

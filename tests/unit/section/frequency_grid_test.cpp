@@ -1,9 +1,9 @@
 #include "engine/section/frequency_grid.hpp"
 
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cmath>
+#include <numbers>
 
 #include "engine/errors.hpp"
 

@@ -2,9 +2,9 @@
 #include "engine/statistics/wave_spectrum.hpp"
 
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cmath>
+#include <numbers>
 
 namespace seasweep::engine {
 namespace {

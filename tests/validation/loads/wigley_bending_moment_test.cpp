@@ -4,13 +4,13 @@
 // lambda/L = 1 and decay in long and short waves), writes it to a CSV for the plot
 // (scripts/python/validation/plot_wigley_bending_moment.py), and times the loads and pressures.
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <numbers>
 
 #include "engine/loads/hull_pressure.hpp"
 #include "engine/loads/sectional_loads.hpp"
