@@ -9,18 +9,14 @@ SectionTableBuilder section_table_builder(const ShipModel& ship, const CloseFitO
   return SectionTableBuilder(section_table_input(ship.hull, std::move(grid), ship.options.irregular_frequencies, options));
 }
 
-PreparedHull make_prepared_hull(const ShipModel& ship, SectionTable table, const CloseFitOptions& options) {
+PreparedHull make_prepared_hull(const ShipModel& ship, SectionTable table) {
   StripModel model = make_strip_model(ship);
   std::optional<ViscousRollDampingModel> roll;
   if (ship.roll_damping.model != RollDampingModel::none) roll.emplace(ship.hull, ship.roll_damping, model.mass.zg);
-  // The pressures' 2-D diffraction solves use the table's own panels and lid (no interpolation band).
-  CloseFitOptions close_fit = section_table_input(ship.hull, table.omegas(), ship.options.irregular_frequencies, options).options;
-  if (close_fit.irregular == IrregularFrequencyMode::interpolate) close_fit.irregular = IrregularFrequencyMode::none;
-  if (close_fit.lid.omega_max <= 0.0 && !table.omegas().empty()) close_fit.lid.omega_max = table.omegas().back();
   std::vector<SectionMass> masses;
   if (const auto* s = std::get_if<std::vector<SectionMass>>(&ship.mass)) masses = *s;
   return {std::move(model),  std::move(table), std::move(roll), ship.conditions, ship.roll_damping, ship.hull, std::move(masses),
-          ship.options.pressure_sections, close_fit};
+          ship.options.pressure_sections};
 }
 
 PreparedHull prepare_hull(const ShipModel& ship, const CloseFitOptions& options) {
@@ -30,7 +26,7 @@ PreparedHull prepare_hull(const ShipModel& ship, const CloseFitOptions& options)
   for (std::size_t s = 0; s < builder.section_count(); ++s) {
     for (std::size_t f = 0; f < builder.frequency_count(); ++f) cells.push_back(builder.solve_cell(s, f));
   }
-  return make_prepared_hull(ship, builder.assemble(std::move(cells)), options);
+  return make_prepared_hull(ship, builder.assemble(std::move(cells)));
 }
 
 }  // namespace seasweep::engine

@@ -18,20 +18,19 @@ struct PreparedHull {
   ConditionMatrix own_conditions;
   RollDampingInput roll_input;
   // For the loads and pressures (engine/loads): the geometry, the sectional masses (empty for
-  // whole-ship mass data), the Set 29 sections and the close-fit options the table was built with.
+  // whole-ship mass data) and the Set 29 sections; the pressures' 2-D diffraction solves use the
+  // table's own options (SectionTable::solve_options).
   Hull hull;
   std::vector<SectionMass> section_masses;
   std::vector<int> pressure_sections;
-  CloseFitOptions close_fit;
 };
 
 // The section-table builder for `ship` (the grid from Data Card Set 21 or the hull grid, the
 // irregular-frequency treatment from the ship's options). A task graph solves its cells in parallel.
 SectionTableBuilder section_table_builder(const ShipModel& ship, const CloseFitOptions& options = {});
 
-// Everything else of the prepared hull around a built table (`options`: those given to
-// section_table_builder). Throws ModelError.
-PreparedHull make_prepared_hull(const ShipModel& ship, SectionTable table, const CloseFitOptions& options = {});
+// Everything else of the prepared hull around a built table. Throws ModelError.
+PreparedHull make_prepared_hull(const ShipModel& ship, SectionTable table);
 
 // Serial convenience for single runs and tests.
 PreparedHull prepare_hull(const ShipModel& ship, const CloseFitOptions& options = {});

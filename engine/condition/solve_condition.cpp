@@ -148,7 +148,7 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
         }
       }
       if (!points.empty()) {
-        const std::vector<PointPressure> p = hull_pressures(m, hull.hull, hull.table, s, points, {options.diffraction_pressure, hull.close_fit});
+        const std::vector<PointPressure> p = hull_pressures(m, hull.hull, hull.table, s, points, {options.diffraction_pressure, hull.table.solve_options()});
         for (std::size_t i = 0; i < points.size(); ++i) r.pressure[w * points.size() + i] = p[i].total() / rho_g;
       }
     }

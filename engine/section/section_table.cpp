@@ -212,6 +212,7 @@ SectionTable SectionTableBuilder::assemble(std::vector<SectionCell> cells) const
   if (cells.size() != ns * nf)
     throw ModelError("section cells", "expected " + std::to_string(ns * nf) + " cells");
   SectionTable table;
+  table.solve_options_ = solve_options_;
   table.omegas_ = input_.omegas;
   for (double w : input_.omegas) table.log_omegas_.push_back(std::log(w));
   std::vector<double> wavenumbers(nf);

@@ -54,6 +54,9 @@ class SectionTable {
   std::size_t section_count() const { return sections_.size(); }
   const std::vector<double>& omegas() const { return omegas_; }
   const std::vector<Panel>& panels(std::size_t section) const { return sections_.at(section).panels; }
+  // The options every cell was solved with (the interpolate remedy solved as none, the lid's
+  // omega_max filled in): what a later 2-D solve on the same panels must use.
+  const CloseFitOptions& solve_options() const { return solve_options_; }
   const SectionCell& cell(std::size_t section, std::size_t frequency) const;
   // True where the interpolate remedy replaced the solve by interpolation across an irregular band.
   bool interpolated(std::size_t section, std::size_t frequency) const;
@@ -82,6 +85,7 @@ class SectionTable {
   std::vector<double> omegas_;
   std::vector<double> log_omegas_;
   std::vector<Section> sections_;
+  CloseFitOptions solve_options_;
 };
 
 // Describes the grid of independent (section, frequency) tasks; solve_cell is const and

@@ -136,7 +136,7 @@ SweepSummary run_sweep(const SweepPlan& plan, ResultSink& sink, const SweepContr
           section_time.add(seconds_since(t0));
           return out;
         }
-        out.prepared = std::make_shared<const PreparedHull>(make_prepared_hull(ship, builder.assemble(std::move(cells)), plan.section_options));
+        out.prepared = std::make_shared<const PreparedHull>(make_prepared_hull(ship, builder.assemble(std::move(cells))));
       } catch (const ModelError& e) {
         out.error = std::string("hull preparation: ") + e.what();
         out.error_status = ConditionStatus::invalid_input;

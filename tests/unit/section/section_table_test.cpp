@@ -10,6 +10,8 @@
 namespace seasweep::engine {
 namespace {
 
+constexpr double kSameSolve = 1e-12;  // one discrete system solved twice (with and without the offset points)
+
 SectionTableInput small_input() {
   SectionTableInput input;
   input.contours = {semicircle_contour(1.0, 8), rectangle_contour(2.0, 0.8)};
@@ -70,6 +72,23 @@ TEST(SectionTable, ExtrapolatesBelowTheGridWithTheLowFrequencyFormsAndHoldsAbove
   EXPECT_EQ(high.coefficients.a22, table.cell(0, 3).solution.coefficients.a22);
   EXPECT_THROW(table.at(0, 0.0), ModelError);
   EXPECT_THROW(table.at(0, -1.0), ModelError);
+}
+
+// A later solve on the table's panels (the pressures' diffraction problems) must use the options the
+// cells were solved with: the table carries them.
+TEST(SectionTable, CarriesTheOptionsItsCellsWereSolvedWith) {
+  SectionTableInput input = small_input();
+  const SectionTable lid = build_section_table(input);
+  EXPECT_EQ(lid.solve_options().panels_per_segment, 2);
+  EXPECT_EQ(lid.solve_options().irregular, IrregularFrequencyMode::lid);
+  EXPECT_EQ(lid.solve_options().lid.omega_max, 5.0);  // the highest grid frequency
+  const SectionSolution again = solve_section(input.contours[0], input.kinds[0], 2.0, input.density, input.gravity,
+                                              lid.solve_options());
+  EXPECT_EQ(again.panels.size(), lid.panels(0).size());
+  EXPECT_DOUBLE_EQ(again.lid_depth, lid.cell(0, 1).solution.lid_depth);  // the lid placed for 5 rad/s, not for 2
+  EXPECT_NEAR(again.coefficients.a33, lid.cell(0, 1).solution.coefficients.a33, kSameSolve * std::abs(again.coefficients.a33));
+  input.options.irregular = IrregularFrequencyMode::interpolate;
+  EXPECT_EQ(build_section_table(input).solve_options().irregular, IrregularFrequencyMode::none);
 }
 
 TEST(SectionTableBuilder, RejectsInconsistentInput) {
