@@ -70,7 +70,7 @@ SweepEstimate estimate_sweep(const SweepConfig& config, int threads) {
   e.conditions = e.hulls * m.headings_deg.size() * m.froude_numbers.size() * m.wave_steepness.size();
 
   const std::vector<engine::ShipModel> ships = sweep_ships(config);
-  const StoreSpec spec = store_spec(config, ships);
+  const StoreSpec spec = store_spec(config, ships, ship_records(config, ships));
   const std::uint64_t per_hull_conditions = m.headings_deg.size() * m.froude_numbers.size() * m.wave_steepness.size();
   std::uint64_t datasets = kRootDatasets + kHullDatasets * e.hulls;
   for (const VariableDescriptor& v : condition_variables()) {

@@ -67,7 +67,19 @@ std::optional<Shard> shard_from_slurm_environment() {
   return Shard{static_cast<std::size_t>(k), static_cast<std::size_t>(*count)};
 }
 
-StoreSpec store_spec(const SweepConfig& config, const std::vector<engine::ShipModel>& ships) {
+std::vector<ShipRecord> ship_records(const SweepConfig& config, const std::vector<engine::ShipModel>& ships) {
+  std::vector<ShipRecord> records;
+  for (const engine::ShipModel& m : ships) {
+    ShipRecord r;
+    r.hydrostatics = engine::compute_hydrostatics(m.hull, m.mass, m.model);
+    if (config.outputs.pressures) r.pressure_points = engine::pressure_points(engine::make_strip_model(m), m.hull, m.options.pressure_sections);
+    records.push_back(std::move(r));
+  }
+  return records;
+}
+
+StoreSpec store_spec(const SweepConfig& config, const std::vector<engine::ShipModel>& ships,
+                     const std::vector<ShipRecord>& records) {
   StoreSpec spec;
   spec.config_text = config.text;
   spec.config_sha256 = config.sha256;
@@ -84,11 +96,10 @@ StoreSpec store_spec(const SweepConfig& config, const std::vector<engine::ShipMo
   spec.coefficients = config.outputs.coefficients;
   for (std::size_t i = 0; i < ships.size(); ++i) {
     const engine::ShipModel& m = ships[i];
-    const engine::Hydrostatics hs = engine::compute_hydrostatics(m.hull, m.mass, m.model);
-    spec.hulls.push_back(
-        make_hull_info(config.hulls[i].name, m.title, config.hulls[i].file, config.hulls[i].file_sha256, m.hull, hs, m.model));
+    spec.hulls.push_back(make_hull_info(config.hulls[i].name, m.title, config.hulls[i].file, config.hulls[i].file_sha256, m.hull,
+                                        records.at(i).hydrostatics, m.model));
     if (config.outputs.pressures) {
-      for (const engine::PressurePoint& p : engine::pressure_points(engine::make_strip_model(m), m.hull, m.options.pressure_sections)) {
+      for (const engine::PressurePoint& p : records.at(i).pressure_points) {
         spec.hulls.back().pressure_point_x.push_back(p.x);
         spec.hulls.back().pressure_point_y.push_back(p.y);
         spec.hulls.back().pressure_point_z.push_back(p.z);
@@ -105,6 +116,7 @@ StoreSpec store_spec(const SweepConfig& config, const std::vector<engine::ShipMo
 SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& request) {
   check_sweep_limits(config, request.threads);  // before any store or work
   const std::vector<engine::ShipModel> ships = sweep_ships(config);
+  const std::vector<ShipRecord> records = ship_records(config, ships);
   SweepOutcome outcome;
   outcome.store = request.store;
 
@@ -153,7 +165,7 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
         replace = true;
       }
     }
-    StoreSpec spec = store_spec(config, ships);
+    StoreSpec spec = store_spec(config, ships, records);
     if (shard) {
       spec.shard_index = shard->index;
       spec.shard_count = shard->count;
@@ -162,10 +174,8 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
   }
 
   // Physically doubtful hulls (negative GM, mass or beam mismatches) are computed, with a note.
-  for (const engine::ShipModel& m : ships) {
-    for (const std::string& w : engine::compute_hydrostatics(m.hull, m.mass).warnings) {
-      outcome.notes.push_back("hull '" + m.hull.name() + "': " + w);
-    }
+  for (std::size_t i = 0; i < ships.size(); ++i) {
+    for (const std::string& w : records[i].hydrostatics.warnings) outcome.notes.push_back("hull '" + ships[i].hull.name() + "': " + w);
   }
 
   engine::SweepPlan plan;

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/hull/hydrostatics.hpp"
+#include "engine/loads/hull_pressure.hpp"
 #include "engine/sweep/sweep_graph.hpp"
 #include "io/config/sweep_config.hpp"
 #include "io/store/schema.hpp"
@@ -49,8 +51,18 @@ struct SweepOutcome {
   std::optional<Shard> shard;      // the slice computed: the request's, or the resumed store's
 };
 
-// The spec a config's store is created from.
-StoreSpec store_spec(const SweepConfig& config, const std::vector<engine::ShipModel>& ships);
+// What the store records of each ship besides its results, computed once per sweep: the
+// hydrostatics (the hull attributes; the sweep's notes print their warnings) and, with
+// outputs.pressures, the pressure points (empty otherwise).
+struct ShipRecord {
+  engine::Hydrostatics hydrostatics;
+  std::vector<engine::PressurePoint> pressure_points;
+};
+std::vector<ShipRecord> ship_records(const SweepConfig& config, const std::vector<engine::ShipModel>& ships);
+
+// The spec a config's store is created from, with the records of its ships (one per ship).
+StoreSpec store_spec(const SweepConfig& config, const std::vector<engine::ShipModel>& ships,
+                     const std::vector<ShipRecord>& records);
 
 // Runs the sweep. A new store is refused where one exists (unless resume or overwrite); a
 // resumed store is checked against the config and hull hashes (StoreError unless force).
