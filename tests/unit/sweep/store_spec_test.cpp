@@ -15,7 +15,8 @@
 namespace seasweep::io {
 namespace {
 
-const std::string kBoxBarge = SEASWEEP_SOURCE_DIR "/configs/hulls/box-barge.toml";  // pressure sections (Set 29)
+const std::string kBoxBarge =
+    SEASWEEP_SOURCE_DIR "/configs/hulls/box-barge.toml";  // pressure sections (Set 29)
 
 SweepConfig box_barge_sweep(const testing::TempDir& dir) {
   const std::string path = dir.file("sweep.toml");
@@ -41,7 +42,8 @@ TEST(ShipRecords, HoldTheHydrostaticsAndPressurePointsOfEachShip) {
   const engine::Hydrostatics hs = engine::compute_hydrostatics(ships[0].hull, ships[0].mass, ships[0].model);
   EXPECT_EQ(records[0].hydrostatics.volume, hs.volume);
   EXPECT_EQ(records[0].hydrostatics.gm_t, hs.gm_t);
-  const auto points = engine::pressure_points(engine::make_strip_model(ships[0]), ships[0].hull, ships[0].options.pressure_sections);
+  const auto points = engine::pressure_points(engine::make_strip_model(ships[0]), ships[0].hull,
+                                              ships[0].options.pressure_sections);
   ASSERT_FALSE(points.empty());
   ASSERT_EQ(records[0].pressure_points.size(), points.size());
   EXPECT_EQ(records[0].pressure_points.back().z, points.back().z);
