@@ -39,7 +39,7 @@ struct SectionState {
   std::complex<double> wave_sway, wave_heave, wave_roll;
 };
 
-// How a tabulated quantity behaves as omega -> 0 (frank-close-fit.md §7); the extrapolation below the grid.
+// How a tabulated quantity behaves as omega -> 0 (docs/theory/frank-close-fit.md §9); the extrapolation below the grid.
 enum class LowFrequencyForm {
   logarithmic,  // f0 + (f1 - f0) ln(omega/omega0) / ln(omega1/omega0): surface-piercing a33 and Re psi3
   quadratic,    // a finite limit approached linearly in K: f0 + (f1 - f0)(omega^2 - omega0^2)/(omega1^2 - omega0^2)
@@ -54,13 +54,16 @@ class SectionTable {
   std::size_t section_count() const { return sections_.size(); }
   const std::vector<double>& omegas() const { return omegas_; }
   const std::vector<Panel>& panels(std::size_t section) const { return sections_.at(section).panels; }
+  // The options every cell was solved with (the interpolate remedy solved as none, the lid's
+  // omega_max filled in): what a later 2-D solve on the same panels must use.
+  const CloseFitOptions& solve_options() const { return solve_options_; }
   const SectionCell& cell(std::size_t section, std::size_t frequency) const;
   // True where the interpolate remedy replaced the solve by interpolation across an irregular band.
   bool interpolated(std::size_t section, std::size_t frequency) const;
 
   // State at an encounter frequency 0 < omega < infinity (ModelError otherwise): inside the grid a
   // cubic Hermite interpolant in ln omega with three-point slopes. Below the grid the forms of
-  // frank-close-fit.md §7 from the lowest grid frequencies: surface-piercing a33 and Re psi3 grow like
+  // docs/theory/frank-close-fit.md §9 from the lowest grid frequencies: surface-piercing a33 and Re psi3 grow like
   // ln(1/omega); b33 ~ omega, heave wave amplitude ~ omega^2; sway and roll
   // (and heave of a submerged section) b ~ omega^5, wave amplitudes and Im psi ~ omega^4; the
   // finite limits approached linearly in omega^2. Above the grid everything is held at the last
@@ -82,6 +85,7 @@ class SectionTable {
   std::vector<double> omegas_;
   std::vector<double> log_omegas_;
   std::vector<Section> sections_;
+  CloseFitOptions solve_options_;
 };
 
 // Describes the grid of independent (section, frequency) tasks; solve_cell is const and

@@ -86,7 +86,7 @@ struct Side {
 
 // The bilinear patches between the contours of two sides at x_a < x_b, each with 2 x 2 Gauss points.
 // On r(xi, u) = (x, Y, Z), bilinear on the unit square, the outward n dS has the x component
-// (Y_xi Z_u - Z_xi Y_u) dxi du for the clockwise order (surge.md §3).
+// (Y_xi Z_u - Z_xi Y_u) dxi du for the clockwise order (docs/theory/surge.md §3).
 void add_patches(const Side& a, const Side& b, std::vector<SurgeSurfacePoint>& out) {
   std::vector<double> taus = a.track->t;
   taus.insert(taus.end(), b.track->t.begin(), b.track->t.end());
@@ -175,7 +175,7 @@ SurgeCoupling surge_coupling(const SurgeSurface& surface, const SectionTable& ta
   if (sections.size() != table.section_count()) throw ModelError("surge surface", "one section state per strip is needed");
   const cd iw(0.0, omega);
   const double w = inflow_speed;
-  // -i omega_0 E_s: the diffraction potential per unit psi_3 of each section (surge.md §5).
+  // -i omega_0 E_s: the diffraction potential per unit psi_3 of each section (docs/theory/surge.md §5).
   std::vector<cd> diffraction(sections.size());
   for (std::size_t s = 0; s < sections.size(); ++s)
     diffraction[s] = cd(0.0, -wave.wave_frequency) * heave_diffraction_factor(table.panels(s), sections[s].psi_heave, wave);
@@ -191,7 +191,7 @@ SurgeCoupling surge_coupling(const SurgeSurface& surface, const SectionTable& ta
       phi_x += ow.slope * diffraction[ow.strip] * v;
     }
     // F_1 = -2 sum p n1 dS over both sides (every pressure here is even in y); p_k of STF's radiation
-    // potential i omega p_k(x) psi_3 with p = -rho (i omega + W d/dx) phi (surge.md §4).
+    // potential i omega p_k(x) psi_3 with p = -rho (i omega + W d/dx) phi (docs/theory/surge.md §4).
     const double weight = -2.0 * g.n1_area;
     const cd p3 = -density * iw * (iw * psi + w * psi_x);
     const cd p5_lever = -g.x - w / iw;  // p_5 = -x - W/(i omega), p_5' = -1

@@ -13,7 +13,7 @@ namespace seasweep::engine {
 
 // A surface value as a combination of 2-D values at the stations' offset points: value(strip, offset)
 // times `value` gives the value at the point, times `slope` its x-derivative along the hull line of
-// constant normalised arc length (surge.md §3).
+// constant normalised arc length (docs/theory/surge.md §3).
 struct OffsetWeight {
   std::size_t strip = 0;   // index in hull.strips()
   std::size_t offset = 0;  // index in the station's offsets
@@ -29,7 +29,7 @@ struct SurgeSurfacePoint {
 };
 
 // The starboard wetted hull as bilinear patches between neighbouring stations, matched at equal
-// normalised arc length, with 2 x 2 Gauss points each (surge.md §3). An extreme station is the
+// normalised arc length, with 2 x 2 Gauss points each (docs/theory/surge.md §3). An extreme station is the
 // neighbouring contour flattened onto the centreplane; with `transom` (IEND = 1) the surface ends at
 // the last interior station, since the strip model's last strip is a cylinder to the transom and the
 // 2-D potentials give no pressure on the transom face.
@@ -39,7 +39,7 @@ struct SurgeSurface {
 SurgeSurface surge_surface(const Hull& hull, double origin_from_fp, bool transom);
 
 // Per unit motion in the convention of the radiation matrix (the force Re{T eta e^{i omega t}}, T =
-// omega^2 A - i omega B) and per unit wave amplitude for the diffraction force (surge.md §4, §5).
+// omega^2 A - i omega B) and per unit wave amplitude for the diffraction force (docs/theory/surge.md §4, §5).
 struct SurgeCoupling {
   std::complex<double> heave;        // T_13
   std::complex<double> pitch;        // T_15
@@ -54,7 +54,7 @@ SurgeCoupling surge_coupling(const SurgeSurface& surface, const SectionTable& ta
 
 // The even part of the 2-D diffraction potential of a section, approximated by -i omega_0 E psi_3
 // with E = int psi_3 (c n3 - (k_y/k) s n2) e^{kz} dl / int psi_3 n3 dl (c, s = cos, sin k_y y), which
-// gives the section's exact heave diffraction force by Green's theorem (surge.md §5). E for one section.
+// gives the section's exact heave diffraction force by Green's theorem (docs/theory/surge.md §5). E for one section.
 std::complex<double> heave_diffraction_factor(const std::vector<Panel>& panels, const Eigen::VectorXcd& psi_heave,
                                               const IncidentWave& wave);
 

@@ -2,9 +2,10 @@
 
 #include <Eigen/LU>
 #include <cmath>
-#include <sstream>
+#include <numbers>
 
 #include "engine/errors.hpp"
+#include "engine/strip/message_number.hpp"
 
 namespace seasweep::engine {
 namespace {
@@ -27,15 +28,8 @@ std::pair<double, double> heading_cos_sin(double heading_deg) {
     constexpr double kCos[4] = {1.0, 0.0, -1.0, 0.0}, kSin[4] = {0.0, 1.0, 0.0, -1.0};
     return {kCos[q], kSin[q]};
   }
-  const double mu = heading_deg * M_PI / 180.0;
+  const double mu = heading_deg * std::numbers::pi / 180.0;
   return {std::cos(mu), std::sin(mu)};
-}
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
 }
 
 void solve3(const Matrix6cd& equations, const Vector6cd& force, const int (&modes)[3], Vector6cd& eta) {
@@ -74,20 +68,20 @@ std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const
     st.wavelength_ratio = ratios[w];
     st.speed = speed;
     IncidentWave& wave = st.wave;
-    wave.wavenumber = 2.0 * M_PI / (ratios[w] * model.lpp);
+    wave.wavenumber = 2.0 * std::numbers::pi / (ratios[w] * model.lpp);
     wave.wave_frequency = std::sqrt(g * wave.wavenumber);
-    // P-frame: the wave-number vector is -k (cos mu, sin mu) (strip-theory-stf.md §1).
+    // P-frame: the wave-number vector is -k (cos mu, sin mu) (docs/theory/strip-theory.md §1).
     wave.kx = -wave.wavenumber * cos_mu;
     wave.ky = -wave.wavenumber * sin_mu;
-    // omega_e = omega_0 - omega_0^2 V cos(mu) / g (conventions.md).
+    // omega_e = omega_0 - omega_0^2 V cos(mu) / g (docs/conventions.md).
     wave.encounter_frequency = wave.wave_frequency - wave.wavenumber * speed * cos_mu;
     st.eta.setConstant(cd(std::nan(""), std::nan("")));
 
     const double omega = wave.encounter_frequency, omega_nd = std::abs(omega) * omega_scale;
     st.low_frequency = omega_nd < options.low_encounter_frequency;
     if (omega_nd < options.minimum_encounter_frequency) {
-      warnings.push_back("lambda/L = " + number(ratios[w]) + ": |omega_e| sqrt(L/g) = " + number(omega_nd) + " is below " +
-                         number(options.minimum_encounter_frequency) +
+      warnings.push_back("lambda/L = " + message_number(ratios[w]) + ": |omega_e| sqrt(L/g) = " + message_number(omega_nd) + " is below " +
+                         message_number(options.minimum_encounter_frequency) +
                          "; the speed terms divide by omega_e, so this wavelength is not computed (NaN)");
       continue;
     }
@@ -108,7 +102,7 @@ std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const
       wave_sections[s] = {model.spans[s], &table.panels(s), &sec.psi_sway, &sec.psi_heave, &sec.psi_roll};
     }
     st.radiation = radiation_matrix({model.spans, coefficients, omega, speed, model.transom_strip, model.transom_x});
-    st.radiation(0, 0) = omega * omega * model.surge_added_mass;  // A11 (strip-theory-stf.md §7), B11 = 0
+    st.radiation(0, 0) = omega * omega * model.surge_added_mass;  // A11 (docs/theory/strip-theory.md §7), B11 = 0
     st.excitation = wave_excitation({wave_sections, wave, model.density, g, speed, model.transom_strip, model.transom_x,
                                      model.options.surge_pressure_pitch_moment});
     if (model.options.surge == SurgeModel::strip_pressure) {  // the manual's eq. 8 (docs/theory/surge.md)
@@ -117,7 +111,7 @@ std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const
       st.radiation(0, 4) = c.pitch;
       st.excitation.diffraction(0) = c.diffraction;
     }
-    // (-omega^2 M - T + C) eta = F (strip-theory-stf.md §2).
+    // (-omega^2 M - T + C) eta = F (docs/theory/strip-theory.md §2).
     st.equations = (-omega * omega * model.mass_matrix).cast<cd>() - st.radiation + model.restoring.cast<cd>();
   }
   return states;
@@ -135,7 +129,7 @@ void solve_lateral(WavelengthState& state, double viscous_roll_damping) {
 
 double roll_amplitude(const WavelengthState& state, double wave_slope) {
   // eta4 is per unit wave amplitude; per wave slope it is eta4 / k, and the actual amplitude is
-  // that times the slope pi / INWSTP (theory README, "The SMP roll iteration").
+  // that times the slope pi / INWSTP (docs/theory/README.md §3).
   return std::abs(state.eta(3)) / state.wave.wavenumber * wave_slope;
 }
 

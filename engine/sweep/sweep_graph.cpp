@@ -124,7 +124,7 @@ SweepSummary run_sweep(const SweepPlan& plan, ResultSink& sink, const SweepContr
         }
         const std::size_t nf = builder.frequency_count();
         std::vector<SectionCell> cells(builder.section_count() * nf);
-        // A stop cancels the table's remaining cells (each a few ms, validation-section.md), so a
+        // A stop cancels the table's remaining cells (each a few ms, docs/validation-section.md), so a
         // signal is honoured within about one cell; the hull then goes unprepared and its
         // conditions are skipped, never handed a partial table.
         oneapi::tbb::task_group_context table_context;
@@ -142,7 +142,7 @@ SweepSummary run_sweep(const SweepPlan& plan, ResultSink& sink, const SweepContr
           section_time.add(seconds_since(t0));
           return out;
         }
-        out.prepared = std::make_shared<const PreparedHull>(make_prepared_hull(ship, builder.assemble(std::move(cells)), plan.section_options));
+        out.prepared = std::make_shared<const PreparedHull>(make_prepared_hull(ship, builder.assemble(std::move(cells))));
       } catch (const ModelError& e) {
         out.error = std::string("hull preparation: ") + e.what();
         out.error_status = ConditionStatus::invalid_input;

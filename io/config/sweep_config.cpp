@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <numbers>
 #include <set>
 
 #include "io/config/decimal_range.hpp"
@@ -82,11 +83,11 @@ std::vector<double> read_axis(TomlTable& t, const std::string& key, bool positiv
   return v;
 }
 
-const char* treatment_name(engine::IrregularFrequencyTreatment t) {
+const char* treatment_name(engine::IrregularFrequencyMode t) {
   switch (t) {
-    case engine::IrregularFrequencyTreatment::lid: return "lid";
-    case engine::IrregularFrequencyTreatment::interpolate: return "interpolate";
-    case engine::IrregularFrequencyTreatment::none: return "none";
+    case engine::IrregularFrequencyMode::lid: return "lid";
+    case engine::IrregularFrequencyMode::interpolate: return "interpolate";
+    case engine::IrregularFrequencyMode::none: return "none";
   }
   return "lid";
 }
@@ -106,6 +107,20 @@ void check_hull_outputs(const SweepConfig& c, TomlProblems& problems) {
       problems.add(h.file + ": hull '" + h.name + "': " + std::to_string(*n) + " grid frequencies (Data Card Set 21 NFR; "
                    "options.frequency_count in TOML); expected at most " + std::to_string(kMaxFrequencyCount) +
                    " (kMaxFrequencyCount, docs/sweep-config.md \"Limits\")");
+    }
+    // Option 2's totals B2, B3 are per Froude number of the hull file (Set 32), matched exactly as
+    // solve_condition matches them: another Fn would fail every condition of the hull, after its
+    // section table is built.
+    if (h.ship.model.roll_damping.model == engine::RollDampingModel::smp_option2) {
+      const std::vector<double>& own = h.ship.model.conditions.froude_numbers;
+      std::string listed;
+      for (double fn : own) listed += (listed.empty() ? "" : ", ") + toml_number(fn);
+      for (double fn : c.matrix.froude_numbers) {
+        if (std::find(own.begin(), own.end(), fn) != own.end()) continue;
+        problems.add(h.file + ": hull '" + h.name + "': viscous roll damping Option 2 (IDAMP = 2; roll_damping = \"smp-option2\" in "
+                     "TOML) gives B2, B3 per Froude number of the hull file (Data Card Sets 19 and 32: Fn = " + listed +
+                     "); the sweep's Froude number " + toml_number(fn) + " is not one of them");
+      }
     }
     if (c.outputs.pressures && h.ship.model.options.pressure_sections.empty()) {
       problems.add(h.file + ": hull '" + h.name + "': outputs.pressures needs the sections to evaluate (Data Card Set 29 STPR; "
@@ -194,8 +209,8 @@ SweepConfig read_sweep_config(const std::string& path) {
       }
     }
     if (auto irr = n->string("irregular_frequencies", false)) {
-      for (auto t : {engine::IrregularFrequencyTreatment::lid, engine::IrregularFrequencyTreatment::interpolate,
-                     engine::IrregularFrequencyTreatment::none}) {
+      for (auto t : {engine::IrregularFrequencyMode::lid, engine::IrregularFrequencyMode::interpolate,
+                     engine::IrregularFrequencyMode::none}) {
         if (*irr == treatment_name(t)) c.irregular = t;
       }
       if (!c.irregular) n->problem("irregular_frequencies", "found '" + *irr + "'; expected \"lid\", \"interpolate\" or \"none\"");
@@ -207,15 +222,15 @@ SweepConfig read_sweep_config(const std::string& path) {
     }
     if (auto tol = n->number("roll_tolerance_deg", false)) {
       if (!(*tol > 0.0)) n->problem("roll_tolerance_deg", "expected a tolerance > 0 degrees");
-      c.solve_options.roll_tolerance = *tol * M_PI / 180.0;
+      c.solve_options.roll_tolerance = *tol * std::numbers::pi / 180.0;
     }
     if (auto est = n->number("roll_initial_estimate_deg", false)) {
-      const double bound = engine::kMaxRollAmplitudeRad * 180.0 / M_PI;
+      const double bound = engine::kMaxRollAmplitudeRad * 180.0 / std::numbers::pi;
       if (!(std::isfinite(*est) && *est > 0.0 && *est < bound)) {
         n->problem("roll_initial_estimate_deg", "found " + toml_number(*est) + "; expected a roll amplitude > 0 and < " +
                                                      toml_number(bound) + " degrees (the damping models' bound)");
       }
-      c.solve_options.roll_initial_estimate = *est * M_PI / 180.0;
+      c.solve_options.roll_initial_estimate = *est * std::numbers::pi / 180.0;
     }
     if (auto it = n->integer("roll_max_iterations", false)) {
       if (*it < 1) n->problem("roll_max_iterations", "expected at least 1");

@@ -23,7 +23,7 @@ inline constexpr std::int64_t kStoreSchemaVersion = 2;
 // The oldest schema_version that readers (reader, inspect, export, merge) still accept, one version
 // back; resume and operability write only stores of kStoreSchemaVersion (docs/store-schema.md).
 inline constexpr std::int64_t kOldestReadableSchemaVersion = 1;
-// Chunks stay at or below this size (store.md); a larger per-condition slab is split along its
+// Chunks stay at or below this size (docs/store-schema.md); a larger per-condition slab is split along its
 // first non-condition dimension, so a condition still never shares a chunk with another.
 inline constexpr std::size_t kMaxChunkBytes = 1u << 20;
 // Chunks smaller than this are stored without filters: deflate cannot shrink a few bytes.

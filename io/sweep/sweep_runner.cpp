@@ -70,7 +70,19 @@ std::optional<Shard> shard_from_slurm_environment() {
   return Shard{static_cast<std::size_t>(k), static_cast<std::size_t>(*count)};
 }
 
-StoreSpec store_spec(const SweepConfig& config, const std::vector<engine::ShipModel>& ships) {
+std::vector<ShipRecord> ship_records(const SweepConfig& config, const std::vector<engine::ShipModel>& ships) {
+  std::vector<ShipRecord> records;
+  for (const engine::ShipModel& m : ships) {
+    ShipRecord r;
+    r.hydrostatics = engine::compute_hydrostatics(m.hull, m.mass, m.model);
+    if (config.outputs.pressures) r.pressure_points = engine::pressure_points(engine::make_strip_model(m), m.hull, m.options.pressure_sections);
+    records.push_back(std::move(r));
+  }
+  return records;
+}
+
+StoreSpec store_spec(const SweepConfig& config, const std::vector<engine::ShipModel>& ships,
+                     const std::vector<ShipRecord>& records) {
   StoreSpec spec;
   spec.config_text = config.text;
   spec.config_sha256 = config.sha256;
@@ -87,11 +99,10 @@ StoreSpec store_spec(const SweepConfig& config, const std::vector<engine::ShipMo
   spec.coefficients = config.outputs.coefficients;
   for (std::size_t i = 0; i < ships.size(); ++i) {
     const engine::ShipModel& m = ships[i];
-    const engine::Hydrostatics hs = engine::compute_hydrostatics(m.hull, m.mass, m.model);
-    spec.hulls.push_back(
-        make_hull_info(config.hulls[i].name, m.title, config.hulls[i].file, config.hulls[i].file_sha256, m.hull, hs, m.model));
+    spec.hulls.push_back(make_hull_info(config.hulls[i].name, m.title, config.hulls[i].file, config.hulls[i].file_sha256, m.hull,
+                                        records.at(i).hydrostatics, m.model));
     if (config.outputs.pressures) {
-      for (const engine::PressurePoint& p : engine::pressure_points(engine::make_strip_model(m), m.hull, m.options.pressure_sections)) {
+      for (const engine::PressurePoint& p : records.at(i).pressure_points) {
         spec.hulls.back().pressure_point_x.push_back(p.x);
         spec.hulls.back().pressure_point_y.push_back(p.y);
         spec.hulls.back().pressure_point_z.push_back(p.z);
@@ -108,6 +119,7 @@ StoreSpec store_spec(const SweepConfig& config, const std::vector<engine::ShipMo
 SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& request) {
   check_sweep_limits(config, request.threads);  // before any store or work
   const std::vector<engine::ShipModel> ships = sweep_ships(config);
+  const std::vector<ShipRecord> records = ship_records(config, ships);
   SweepOutcome outcome;
   outcome.store = request.store;
 
@@ -138,6 +150,8 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
     ResumeExpectation expected;
     expected.config_sha256 = config.sha256;
     for (const SweepHull& h : config.hulls) expected.hull_sha256.emplace_back(h.name, h.file_sha256);
+    expected.axes = ResumeAxes{config.matrix.headings_deg, config.matrix.froude_numbers, config.matrix.wave_steepness,
+                               config.matrix.wavelength_ratios};
     expected.force = request.force;
     expected.seasweep_version = SEASWEEP_VERSION;
     writer.emplace(StoreWriter::resume(request.store, expected));
@@ -159,14 +173,6 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
                                                 std::to_string(recorded.count) + " (or without --shard)");
       }
     }
-    bool same_layout = stored.headings_deg == config.matrix.headings_deg && stored.froude_numbers == config.matrix.froude_numbers &&
-                       stored.wave_steepness == config.matrix.wave_steepness &&
-                       stored.wavelength_ratios == config.matrix.wavelength_ratios && stored.hulls.size() == config.hulls.size();
-    for (std::size_t i = 0; same_layout && i < config.hulls.size(); ++i) same_layout = stored.hulls[i].name == config.hulls[i].name;
-    if (!same_layout) {
-      throw StoreError(request.store, "", "the config's hulls or condition axes differ from the store's, so its conditions cannot be "
-                                          "resumed even with --force; start a new store (another --out, or delete this one)");
-    }
   } else {
     bool replace = request.overwrite;
     if (request.resume) {
@@ -181,7 +187,7 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
         replace = true;
       }
     }
-    StoreSpec spec = store_spec(config, ships);
+    StoreSpec spec = store_spec(config, ships, records);
     if (shard) {
       spec.shard_index = shard->index;
       spec.shard_count = shard->count;
@@ -190,10 +196,8 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
   }
 
   // Physically doubtful hulls (negative GM, mass or beam mismatches) are computed, with a note.
-  for (const engine::ShipModel& m : ships) {
-    for (const std::string& w : engine::compute_hydrostatics(m.hull, m.mass).warnings) {
-      outcome.notes.push_back("hull '" + m.hull.name() + "': " + w);
-    }
+  for (std::size_t i = 0; i < ships.size(); ++i) {
+    for (const std::string& w : records[i].hydrostatics.warnings) outcome.notes.push_back("hull '" + ships[i].hull.name() + "': " + w);
   }
 
   engine::SweepPlan plan;

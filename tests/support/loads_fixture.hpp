@@ -87,7 +87,7 @@ inline LoadsCase loads_case(engine::Hull hull, std::vector<engine::SectionMass> 
                          analysis, model};
   std::vector<double> grid = focused_frequency_grid(copy, headings, froude_numbers, ratios, frequencies);
   engine::SectionTable table = engine::build_section_table(
-      engine::section_table_input(copy, grid, engine::IrregularFrequencyTreatment::lid));
+      engine::section_table_input(copy, grid, engine::IrregularFrequencyMode::lid));
   engine::PreparedHull prepared = engine::make_prepared_hull(ship, std::move(table));
   return {std::move(ship), std::move(prepared), std::move(masses)};
 }
@@ -118,7 +118,7 @@ inline std::vector<engine::WavelengthState> solved_states(const engine::Prepared
 }
 
 // The whole-ship moment about the waterline of the longitudinal forces the equations of motion carry
-// and STF's V5 (STF70 eq. 68) leaves out (docs/theory/sea-loads.md §2): the slice inertia z m u1 (M15 = M zG and
+// and STF's V5 (STF70 eq. 68) leaves out (docs/theory/sea-loads.md §7): the slice inertia z m u1 (M15 = M zG and
 // the m z^2 of I55) minus the pitch moment int z dF_x of the Froude-Krylov surge pressure where F5 has it
 // (the model switch surge_pressure_pitch_moment), computed here from the masses and the sectional
 // excitation, not by the loads.

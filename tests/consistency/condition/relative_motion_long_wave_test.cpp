@@ -1,9 +1,10 @@
 // The long-wave limit of the motions at points from a strip-theory solve of Wigley I
-// (point-motion.md §4): the ship follows the wave, so the relative motion vanishes and the points
+// (docs/theory/point-motion.md §4): the ship follows the wave, so the relative motion vanishes and the points
 // move with the water surface.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "engine/condition/point_motion.hpp"
 #include "tests/support/strip_fixture.hpp"
@@ -35,7 +36,7 @@ TEST_P(LongWaves, RelativeMotionTendsToZeroAtEveryPoint) {
   const std::vector<double> ratios{kLongRatio, 2 * kLongRatio};
   const ConditionResult r = solve_condition(hull().prepared, {heading, fn, 50.0}, ratios);
   ASSERT_EQ(r.status, ConditionStatus::ok) << r.message;
-  const double mu = heading * M_PI / 180.0;
+  const double mu = heading * std::numbers::pi / 180.0;
   for (const ShipPoint& p : kPoints) {
     double relative[2];
     for (std::size_t w = 0; w < 2; ++w) {

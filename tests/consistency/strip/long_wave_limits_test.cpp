@@ -1,7 +1,8 @@
-// Long-wave limits of the motions (strip-theory-stf.md §8.4-8.5): the ship follows the wave.
+// Long-wave limits of the motions (docs/theory/strip-theory.md §8.4-8.5): the ship follows the wave.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "tests/support/strip_fixture.hpp"
 
@@ -31,7 +32,7 @@ const test::SolvedHull& hull() {
 }
 
 std::complex<double> mode(const ConditionResult& r, std::size_t w, int j) { return r.motion[w * kDegreesOfFreedom + j]; }
-double lag_deg(std::complex<double> x) { return -std::arg(x) * 180.0 / M_PI; }
+double lag_deg(std::complex<double> x) { return -std::arg(x) * 180.0 / std::numbers::pi; }
 
 class HeadSeas : public ::testing::TestWithParam<double> {};
 

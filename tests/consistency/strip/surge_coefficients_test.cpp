@@ -223,7 +223,7 @@ TEST(SurgeCoupling, IsOddInTheSpeedForHeaveAndEvenForPitchOnASymmetricHull) {
   EXPECT_NEAR(std::abs(ahead.pitch - astern.pitch), 0.0, kMirror * std::abs(ahead.pitch));
 }
 
-// The heave-equivalent diffraction potential -i omega_0 E psi_3 (surge.md §5) against the exact 2-D
+// The heave-equivalent diffraction potential -i omega_0 E psi_3 (docs/theory/surge.md §5) against the exact 2-D
 // diffraction solution at the offsets (engine/loads/section_diffraction), both integrated over the same
 // patches at U = 0: p_D = -rho i omega phi_D. Exact as k -> 0, so the difference must fall with the
 // wavelength; in head seas it is O(k T) of the force (measured 2.3 % at lambda/L 1, 0.7 % at 2), within
@@ -272,7 +272,7 @@ TEST(SurgeCoupling, DiffractionForceAgreesWithTheExactTwoDimensionalSolutionInLo
 
 // Long head waves: the ship follows the horizontal orbital motion of the surface, whose
 // displacement is -i zeta_a at the origin, reduced by the surge added mass the 2-D diffraction does
-// not carry: eta1 -> -i rho V / (M + A11) zeta_a, with B11 = 0 in both models (surge.md §7). The
+// not carry: eta1 -> -i rho V / (M + A11) zeta_a, with B11 = 0 in both models (docs/theory/surge.md §7). The
 // departure is O(k L) (the phase of the wave along the hull and M zG eta5): 1.9 % at lambda/L = 20,
 // and it must halve with k.
 constexpr double kLongRatios[2] = {20.0, 40.0};
