@@ -43,6 +43,17 @@ struct AnalysisOptions {
   friend bool operator==(const AnalysisOptions&, const AnalysisOptions&) = default;
 };
 
+// A named point fixed in the ship whose motions the sweep stores ([[points]] in TOML hull files and
+// sweep configs, docs/hull-format.md), in the input files' frame: x aft of the FP, y to starboard,
+// z up from the waterline, metres. The roles choose the outputs: `motion` the displacement, velocity
+// and acceleration, `relative` the vertical motion relative to the local wave.
+struct ShipPointRequest {
+  std::string name;
+  double x_from_fp = 0.0, y = 0.0, z = 0.0;
+  bool motion = true, relative = false;
+  friend bool operator==(const ShipPointRequest&, const ShipPointRequest&) = default;
+};
+
 struct ShipModel {
   std::string title;  // Set 3
   Hull hull;
@@ -51,6 +62,7 @@ struct ShipModel {
   ConditionMatrix conditions;
   AnalysisOptions options;
   ModelOptions model;  // the model switches ([model] in TOML; decks get the defaults)
+  std::vector<ShipPointRequest> points;  // names unique; decks have none
   friend bool operator==(const ShipModel&, const ShipModel&) = default;
 };
 

@@ -3,12 +3,22 @@
 // frequency grid (the same whatever conditions are solved with it), and the viscous roll-damping model.
 #include <optional>
 
+#include "engine/condition/point_motion.hpp"
 #include "engine/roll/viscous_roll_damping.hpp"
 #include "engine/section/section_table.hpp"
 #include "engine/ship_model.hpp"
 #include "engine/strip/strip_model.hpp"
 
 namespace seasweep::engine {
+
+// A requested point in the program frame (x = x_from_fp - origin_from_fp) with its roles.
+struct PreparedPoint {
+  ShipPoint at;
+  bool motion = true, relative = false;
+};
+
+// The one conversion of the input files' points to the program frame (docs/conventions.md).
+std::vector<PreparedPoint> prepared_points(const std::vector<ShipPointRequest>& points, double origin_from_fp);
 
 struct PreparedHull {
   StripModel model;
@@ -23,6 +33,10 @@ struct PreparedHull {
   std::vector<SectionMass> section_masses;
   std::vector<int> pressure_sections;
   CloseFitOptions close_fit;
+  // The ship's [[points]] (ShipModel::points, same order) and the strips' mean drafts for the added
+  // resistance (sectional_mean_drafts).
+  std::vector<PreparedPoint> points;
+  std::vector<double> mean_drafts;
 };
 
 // The section-table builder for `ship` (the grid from Data Card Set 21 or the hull grid, the

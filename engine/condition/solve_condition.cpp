@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "engine/errors.hpp"
+#include "engine/strip/added_resistance.hpp"
 
 namespace seasweep::engine {
 namespace {
@@ -36,9 +37,26 @@ std::optional<double> roll_estimate(const PreparedHull& hull, const Condition& c
   return hull.roll_input.roll_amplitude_estimates[i];
 }
 
+// The motions of the hull's points at wavelength w (docs/theory/point-motion.md), for the roles asked.
+void point_outputs(ConditionResult& r, const std::vector<PreparedPoint>& points, const WavelengthState& s, std::size_t w) {
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const std::size_t i = w * points.size() + p;
+    if (points[p].motion) {
+      const PointMotion m = point_motion(s.eta, s.wave.encounter_frequency, points[p].at);
+      for (int c = 0; c < 3; ++c) {
+        r.point_motion[i * kPointMotionComponents + c] = m.displacement(c);
+        r.point_motion[i * kPointMotionComponents + 3 + c] = m.velocity(c);
+        r.point_motion[i * kPointMotionComponents + 6 + c] = m.acceleration(c);
+      }
+    }
+    if (points[p].relative) r.relative_motion[i] = relative_motion(s.eta, s.wave, points[p].at);
+  }
+}
+
 // A condition whose roll iteration failed keeps only what does not depend on the roll amplitude
-// (ConditionStatus::roll_not_converged): the vertical-plane motions and loads, and A, B, F.
-void blank_roll_coupled(ConditionResult& r) {
+// (ConditionStatus::roll_not_converged): the vertical-plane motions and loads, and A, B, F; at a
+// point off the centreplane the x and z motions (yaw and roll lever y) and the relative motion go too.
+void blank_roll_coupled(ConditionResult& r, const std::vector<PreparedPoint>& points) {
   const cd none(std::nan(""), std::nan(""));
   for (std::size_t w = 0; w * kDegreesOfFreedom < r.motion.size(); ++w) {
     for (int j : {1, 3, 5}) r.motion[w * kDegreesOfFreedom + j] = none;  // sway, roll, yaw
@@ -48,6 +66,13 @@ void blank_roll_coupled(ConditionResult& r) {
     if (v != kVerticalShear && v != kVerticalBending) r.load[i] = none;  // V2, V4, V6
   }
   std::fill(r.pressure.begin(), r.pressure.end(), none);  // every point feels sway, roll and yaw
+  for (std::size_t i = 0; i < r.relative_motion.size(); ++i) {
+    const bool off_centre = points[i % points.size()].at.y != 0.0;
+    for (int c = 0; c < kPointMotionComponents; ++c) {
+      if (c % 3 == 1 || off_centre) r.point_motion[i * kPointMotionComponents + c] = none;
+    }
+    if (off_centre) r.relative_motion[i] = none;
+  }
   std::fill(r.viscous_roll_damping.begin(), r.viscous_roll_damping.end(), std::nan(""));
   r.roll.max_roll_amplitude = r.roll.b44_equivalent = std::nan("");
 }
@@ -64,6 +89,10 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
   r.wavenumber.assign(nw, std::nan(""));
   r.encounter_frequency.assign(nw, std::nan(""));
   r.low_encounter_frequency.assign(nw, 0);
+  r.added_resistance.assign(nw, std::nan(""));
+  r.n_points = hull.points.size();
+  r.point_motion.assign(nw * r.n_points * kPointMotionComponents, cd(std::nan(""), std::nan("")));
+  r.relative_motion.assign(nw * r.n_points, cd(std::nan(""), std::nan("")));
   try {
     std::vector<WavelengthState> states = assemble_wavelengths(
         hull.model, hull.table, condition, ratios, {options.low_encounter_frequency, options.minimum_encounter_frequency}, r.warnings);
@@ -129,6 +158,8 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
       if (!s.computed) continue;
       // Translations per wave amplitude, rotations per wave slope k zeta_a (zeta_a = 1 here).
       for (int j = 0; j < kDegreesOfFreedom; ++j) r.motion[w * kDegreesOfFreedom + j] = j < 3 ? s.eta(j) : s.eta(j) / s.wave.wavenumber;
+      point_outputs(r, hull.points, s, w);
+      if (hull.mean_drafts.size() == m.spans.size()) r.added_resistance[w] = gerritsma_beukelman(s, m, hull.mean_drafts).coefficient;
       if (options.coefficients) {
         // T = omega_e^2 A - i omega_e B (wavelength_state.hpp), omega_e with its sign.
         const double we = s.wave.encounter_frequency;
@@ -184,10 +215,11 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
     r.message = e.what();
   }
   if (r.status == ConditionStatus::roll_not_converged) {
-    blank_roll_coupled(r);
+    blank_roll_coupled(r, hull.points);
   } else if (static_cast<int>(r.status) < 0) {
-    for (auto* v : {&r.motion, &r.load, &r.pressure, &r.excitation}) std::fill(v->begin(), v->end(), cd(std::nan(""), std::nan("")));
-    for (auto* v : {&r.added_mass, &r.damping, &r.viscous_roll_damping}) std::fill(v->begin(), v->end(), std::nan(""));
+    for (auto* v : {&r.motion, &r.load, &r.pressure, &r.excitation, &r.point_motion, &r.relative_motion})
+      std::fill(v->begin(), v->end(), cd(std::nan(""), std::nan("")));
+    for (auto* v : {&r.added_mass, &r.damping, &r.viscous_roll_damping, &r.added_resistance}) std::fill(v->begin(), v->end(), std::nan(""));
   }
   return r;
 }

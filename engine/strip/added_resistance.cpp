@@ -85,7 +85,9 @@ AddedResistance gerritsma_beukelman(const WavelengthState& state, const StripMod
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   // k_x = -k cos(mu) >= 0 from head to beam seas; the method does not cover following seas.
   const double kappa = state.wave.kx;
-  if (!state.computed || !state.eta.allFinite() || kappa < 0.0) return {nan, nan, nan};
+  // Only heave and pitch enter: a condition whose roll iteration failed keeps them (roll_not_converged).
+  const bool vertical_finite = std::isfinite(std::abs(state.eta(2))) && std::isfinite(std::abs(state.eta(4)));
+  if (!state.computed || !vertical_finite || kappa < 0.0) return {nan, nan, nan};
   SectionalDampingInput in{model.spans, {}, {}, state.speed, kappa, model.transom_strip};
   for (const SectionState& sec : state.sections) {
     in.a33.push_back(sec.coefficients.a33);

@@ -48,6 +48,7 @@ constexpr const char* status_name(ConditionStatus s) {
 
 inline constexpr int kDegreesOfFreedom = 6;  // surge, sway, heave, roll, pitch, yaw
 inline constexpr int kLoadComponents = 5;    // V2 horizontal shear, V3 vertical shear, V4 torsion, V5, V6 bending
+inline constexpr int kPointMotionComponents = 9;  // x, y, z displacement, then velocity, then acceleration
 
 struct RollIterationRecord {
   int iterations = 0;
@@ -78,6 +79,17 @@ struct ConditionResult {
   // pressure[w * n_points + p]: p / (rho g zeta_a).
   std::vector<std::complex<double>> pressure;
   std::size_t n_pressure_points = 0;
+  // Per point of the hull's [[points]] (PreparedHull::points), program frame, per unit wave amplitude
+  // (docs/theory/point-motion.md): point_motion[(w * n_points + p) * 9 + c], c = x, y, z displacement
+  // (m/m), velocity ((m/s)/m), acceleration ((m/s^2)/m); relative_motion[w * n_points + p], the local
+  // incident wave minus the point's vertical displacement (m/m). NaN where the point's roles leave
+  // the output out.
+  std::vector<std::complex<double>> point_motion;
+  std::vector<std::complex<double>> relative_motion;
+  std::size_t n_points = 0;
+  // added_resistance[w]: R_aw / (rho g zeta_a^2 B^2 / Lpp), Gerritsma-Beukelman (docs/theory/
+  // added-resistance.md); NaN in following to quartering seas, outside the method's range.
+  std::vector<double> added_resistance;
 
   // Optional (SolveOptions::coefficients): the equations of motion per wavelength in SI units,
   // program frame, about the origin, so that [-omega_e^2 (M + A) + i omega_e (B + B44v) + C] eta = F

@@ -8,6 +8,7 @@
 #include "engine/hull/hydrostatics.hpp"
 #include "engine/hull/section_shape.hpp"
 #include "io/config/model_table.hpp"
+#include "io/config/points_table.hpp"
 #include "io/config/toml_fields.hpp"
 #include "io/errors.hpp"
 #include "io/name_check.hpp"
@@ -253,13 +254,15 @@ engine::ShipModel read_hull_toml_text(std::string_view text, const std::string& 
   read_roll_damping(root, roll);
   engine::ModelOptions model;
   read_model_table(root).apply_to(model);
+  std::vector<engine::ShipPointRequest> points = read_points_table(root);
   root.reject_unknown_keys();
   problems.throw_if_any();
 
   try {
     // The strip-ends switch shapes the hull's strips, which the motions and the loads share.
     engine::Hull hull = engine::Hull(name, lpp, beam, std::move(stations), rho, g).with_strip_ends(model.strip_ends);
-    engine::ShipModel ship{title, std::move(hull), std::move(mass), std::move(roll), std::move(conditions), std::move(options), model};
+    engine::ShipModel ship{title, std::move(hull), std::move(mass), std::move(roll), std::move(conditions), std::move(options), model,
+                          std::move(points)};
     engine::compute_hydrostatics(ship.hull, ship.mass, ship.model);  // validates the mass data, the beam and GM before any work
     return ship;
   } catch (const engine::ModelError& e) {
@@ -394,6 +397,8 @@ std::string write_hull_toml(const engine::ShipModel& m) {
     o << "\n[[viscous_roll_damping.percentages]]\n";
     o << "linear_percent = " << numbers(lin) << "\nquadratic_percent = " << numbers(quad) << "\n";
   }
+
+  o << write_points_table(m.points);
 
   for (const engine::Station& s : h.stations()) {
     o << "\n[[stations]]\n";

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "io/config/decimal_range.hpp"
+#include "io/config/points_table.hpp"
 #include "io/config/sweep_units.hpp"
 #include "io/config/toml_fields.hpp"
 #include "io/deck/fixed_field.hpp"
@@ -228,6 +229,7 @@ SweepConfig read_sweep_config(const std::string& path) {
     n->reject_unknown_keys();
   }
   c.model = read_model_table(root);
+  c.points = read_points_table(root);
   root.reject_unknown_keys();
 
   for (const std::string& pattern : hull_patterns) {
@@ -298,6 +300,7 @@ std::vector<engine::ShipModel> sweep_ships(const SweepConfig& c) {
     if (c.irregular) m.options.irregular_frequencies = *c.irregular;
     c.model.apply_to(m.model);
     m.hull = m.hull.with_strip_ends(m.model.strip_ends);
+    m.points = merge_points(std::move(m.points), c.points);
     ships.push_back(std::move(m));
   }
   return ships;

@@ -42,6 +42,7 @@ struct SweepConfig {
   std::optional<int> frequency_count;                                // overrides each hull's Data Card Set 21 count
   std::optional<engine::IrregularFrequencyTreatment> irregular;       // overrides each hull's
   ModelOverrides model;  // [model]: overrides each hull's model switches, key by key
+  std::vector<engine::ShipPointRequest> points;  // [[points]]: added to each hull's, replacing those of the same name
   std::string store;  // resolved relative to the config's folder
 };
 
@@ -54,7 +55,7 @@ SweepConfig read_sweep_config(const std::string& path);
 SweepConfig single_file_config(const std::string& hull_file, std::optional<double> water_density);
 
 // The ship models with the sweep's overrides applied (frequency count, irregular treatment, the
-// [model] switches).
+// [model] switches, the [[points]] merged by name: io/config/points_table.hpp).
 std::vector<engine::ShipModel> sweep_ships(const SweepConfig& config);
 
 }  // namespace seasweep::io

@@ -207,7 +207,7 @@ engine::ShipModel ship_from_deck(const Ship& d, const std::string& file, const s
   const double gravity = d.grav * u.length;
   try {
     engine::Hull hull(name, lpp, d.beam * u.length, std::move(stations), water_density, gravity);
-    engine::ShipModel model{d.title, std::move(hull), std::move(mass), std::move(r), std::move(c), std::move(o), {}};
+    engine::ShipModel model{d.title, std::move(hull), std::move(mass), std::move(r), std::move(c), std::move(o), {}, {}};
     engine::compute_hydrostatics(model.hull, model.mass);  // validates the buoyancy and the mass data
     return model;
   } catch (const engine::ModelError& e) {

@@ -25,6 +25,10 @@ constexpr const char* kLoadUnits[engine::kLoadComponents] = {
     "1 (per rho g zeta_a B Lpp)", "1 (per rho g zeta_a B Lpp)", "1 (per rho g zeta_a B Lpp^2)",
     "1 (per rho g zeta_a B Lpp^2)", "1 (per rho g zeta_a B Lpp^2)"};
 constexpr const char* kPressureUnit = "1 (per rho g zeta_a)";
+constexpr const char* kPointComponents[engine::kPointMotionComponents] = {
+    "x_displacement", "y_displacement", "z_displacement", "x_velocity",    "y_velocity",
+    "z_velocity",     "x_acceleration", "y_acceleration", "z_acceleration"};
+constexpr const char* kPointUnits[3] = {"m/m", "m/s per m", "m/s^2 per m"};  // displacement, velocity, acceleration
 
 class RowWriter {
  public:
@@ -117,6 +121,25 @@ CsvExportSummary write_csv_export(const StoreReader& reader, const std::string& 
           for (std::size_t p = 0; p < np; ++p) {
             rows.row(w, "pressure", "p", std::to_string(p + 1), hull.pressure_point_x[p], kPressureUnit,
                      c.pressure[w * np + p]);
+          }
+        }
+      }
+      if (!c.relative_motion.empty()) {
+        // Each point's rows for its roles ([[points]] roles: the other output is NaN).
+        const std::size_t np = hull.point_name.size();
+        for (std::size_t w = 0; w < nw; ++w) {
+          for (std::size_t p = 0; p < np; ++p) {
+            const std::string& roles = hull.point_roles[p];
+            if (roles.find("motion") != std::string::npos) {
+              for (int k = 0; k < engine::kPointMotionComponents; ++k) {
+                rows.row(w, "point_motion", kPointComponents[k], csv_text(hull.point_name[p]), hull.point_x[p],
+                         kPointUnits[k / 3], c.point_motion[(w * np + p) * engine::kPointMotionComponents + k]);
+              }
+            }
+            if (roles.find("relative") != std::string::npos) {
+              rows.row(w, "relative_motion", "z", csv_text(hull.point_name[p]), hull.point_x[p], "m/m",
+                       c.relative_motion[w * np + p]);
+            }
           }
         }
       }

@@ -103,12 +103,23 @@ Criteria parse_criteria(const std::string& text, const std::string& file) {
     if (limit && !(*limit > 0.0)) t.problem("limit", "must be positive");
     k.limit = limit.value_or(0.0);
     if (known && needs_point(k.quantity)) {
-      k.point = t.string("point", true).value_or("");
-      bool found = k.point.empty();
-      for (const CriteriaPoint& p : c.points) found = found || p.name == k.point;
-      if (!found) t.problem("point", "\"" + k.point + "\" is not one of the file's [[points]]");
+      // `stored_point` names a point of the store's [[points]], checked per hull by evaluate_operability.
+      const auto stored = t.string("stored_point", false);
+      if (stored && t.holds("point")) {
+        t.problem("stored_point", "give either point (the file's [[points]]) or stored_point (the store's), not both");
+      } else if (stored) {
+        k.point = *stored;
+        k.stored = true;
+        if (k.point.empty()) t.problem("stored_point", "is empty; expected the name of a point stored with the motions");
+      } else {
+        k.point = t.string("point", true).value_or("");
+        bool found = k.point.empty();
+        for (const CriteriaPoint& p : c.points) found = found || p.name == k.point;
+        if (!found) t.problem("point", "\"" + k.point + "\" is not one of the file's [[points]]");
+      }
     } else if (known) {
       if (auto p = t.string("point", false)) t.problem("point", quantity_name(k.quantity) + " takes no point");
+      if (auto p = t.string("stored_point", false)) t.problem("stored_point", quantity_name(k.quantity) + " takes no point");
     }
     if (known && is_slamming(k.quantity)) {
       if (auto v = t.number("threshold_velocity_m_s", false)) {

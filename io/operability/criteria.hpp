@@ -37,6 +37,7 @@ struct Criterion {
   CriterionQuantity quantity = CriterionQuantity::rms_roll_deg;
   double limit = 0.0;
   std::string point;                     // the point's name; empty for roll and pitch
+  bool stored = false;                   // `point` names a point of the store ([[points]] of the sweep), not of the file
   double threshold_velocity = -1.0;      // slamming, m/s at full scale; < 0: Ochi's 0.093 sqrt(g Lpp)
   std::string label() const;             // e.g. "slamming_probability@bow_keel"
 };

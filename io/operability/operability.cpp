@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "engine/condition/point_motion.hpp"
 #include "io/errors.hpp"
@@ -21,20 +22,80 @@ double attribute(const HullInfo& hull, const std::string& name, const std::strin
   throw ConfigError(store_path + ": hull '" + hull.name + "' has no '" + name + "' attribute");
 }
 
-const CriteriaPoint& find_point(const Criteria& c, const std::string& name) {
+const CriteriaPoint* find_point(const Criteria& c, const std::string& name) {
   for (const CriteriaPoint& p : c.points)
-    if (p.name == name) return p;
-  throw ConfigError(c.file + ": criterion point \"" + name + "\" is not one of the file's [[points]]");
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+bool needs_relative_motion(CriterionQuantity q) {
+  return q == CriterionQuantity::slamming_probability || q == CriterionQuantity::deck_wetness_probability ||
+         q == CriterionQuantity::slamming_per_hour || q == CriterionQuantity::deck_wetness_per_hour;
+}
+
+// A criterion's point: from the criteria file (`stored` empty), or, for `stored_point`, the hull's
+// stored point of that name, whose point_motion or relative_motion the evaluation reads.
+struct CriterionPoint {
+  CriteriaPoint input;   // metres, the hull file's frame (z for the slamming and deck-wetness checks)
+  engine::ShipPoint at;  // program frame
+  std::optional<std::size_t> stored;
+};
+
+CriterionPoint resolve_point(const Criteria& criteria, const Criterion& k, const HullInfo& hull, double lpp, double beam,
+                             double draft, double origin) {
+  CriterionPoint out;
+  if (k.point.empty()) return out;
+  if (!k.stored) {
+    const CriteriaPoint* p = find_point(criteria, k.point);
+    if (p == nullptr) throw ConfigError(criteria.file + ": criterion point \"" + k.point + "\" is not one of the file's [[points]]");
+    out.input = p->resolved(lpp, beam, draft);
+    out.at = {out.input.x_from_fp - origin, out.input.y, out.input.z};
+    return out;
+  }
+  const auto it = std::find(hull.point_name.begin(), hull.point_name.end(), k.point);
+  if (it == hull.point_name.end()) {
+    std::string names;
+    for (const std::string& n : hull.point_name) names += (names.empty() ? "" : ", ") + n;
+    throw ConfigError(criteria.file + ": criterion " + k.label() + ": stored_point \"" + k.point + "\" is not a point stored for hull '" +
+                      hull.name + "' (stored: " + (names.empty() ? "none" : names) + ")");
+  }
+  const std::size_t i = static_cast<std::size_t>(it - hull.point_name.begin());
+  const std::string role = needs_relative_motion(k.quantity) ? "relative" : "motion";
+  if (hull.point_roles[i].find(role) == std::string::npos) {
+    throw ConfigError(criteria.file + ": criterion " + k.label() + " needs the stored point's " + role + " role, but hull '" +
+                      hull.name + "' stores \"" + k.point + "\" with roles \"" + hull.point_roles[i] + "\"");
+  }
+  out.stored = i;
+  out.at = {hull.point_x[i], hull.point_y[i], hull.point_z[i]};
+  out.input.name = k.point;
+  out.input.x_from_fp = hull.point_x[i] + origin;
+  out.input.y = hull.point_y[i];
+  out.input.z = hull.point_z[i];
+  return out;
 }
 
 // |H|^2 of a criterion's response per wavelength for one stored condition; `mirrored`: the port
 // image of the heading, whose response at (x, y) is the stored one at (x, -y) by symmetry.
-std::vector<double> transfer_squared(const StoredCondition& sc, const Criterion& k, const engine::ShipPoint& point,
+// A stored point is read from point_motion or relative_motion, except for a mirrored heading at a
+// point off the centreplane, whose image (x, -y) is not stored: there the kinematics of
+// point-motion.md are evaluated from the stored motions, which is what point_motion holds, with
+// the incident wave that relative_motion holds (its relative_motion_wave attribute).
+std::vector<double> transfer_squared(const StoredCondition& sc, const Criterion& k, const CriterionPoint& point,
                                      bool mirrored, double gravity) {
   const std::size_t nw = sc.wave_frequency.size();
   std::vector<double> out(nw);
-  engine::ShipPoint p = point;
+  engine::ShipPoint p = point.at;
   if (mirrored) p.y = -p.y;
+  if (point.stored && (!mirrored || p.y == 0.0)) {
+    const std::size_t np = sc.relative_motion.size() / std::max<std::size_t>(1, nw), i = *point.stored;
+    const int c = k.quantity == CriterionQuantity::rms_vertical_acceleration_g ? 2 : 1;
+    for (std::size_t w = 0; w < nw; ++w) {
+      out[w] = needs_relative_motion(k.quantity)
+                   ? std::norm(sc.relative_motion[w * np + i])
+                   : std::norm(sc.point_motion[(w * np + i) * engine::kPointMotionComponents + 6 + c] / gravity);
+    }
+    return out;
+  }
   const double mu = sc.condition.heading_deg * M_PI / 180.0;
   for (std::size_t w = 0; w < nw; ++w) {
     engine::Vector6cd stored;
@@ -89,9 +150,11 @@ OperabilityResult evaluate_operability(const StoreReader& store, const std::stri
     const double origin = attribute(hull, "origin_from_fp", store_path);
     const double beam = attribute(hull, "beam", store_path), draft = attribute(hull, "draft", store_path);
     // The criteria's points in metres for this hull.
+    std::vector<CriterionPoint> resolved;
     std::vector<CriteriaPoint> points;
     for (const Criterion& k : criteria.criteria) {
-      CriteriaPoint p = k.point.empty() ? CriteriaPoint{} : find_point(criteria, k.point).resolved(lpp, beam, draft);
+      resolved.push_back(resolve_point(criteria, k, hull, lpp, beam, draft, origin));
+      const CriteriaPoint& p = resolved.back().input;
       const bool slam = k.quantity == CriterionQuantity::slamming_probability ||
                         k.quantity == CriterionQuantity::slamming_per_hour;
       const bool wet = k.quantity == CriterionQuantity::deck_wetness_probability ||
@@ -137,12 +200,11 @@ OperabilityResult evaluate_operability(const StoreReader& store, const std::stri
           std::size_t dropped = 0;
           for (std::size_t c = 0; c < criteria.criteria.size(); ++c) {
             const Criterion& k = criteria.criteria[c];
-            const engine::ShipPoint point{points[c].x_from_fp - origin, points[c].y, points[c].z};
             for (const engine::WaveDirection& d : dirs) {
               std::size_t mi = 0;
               while (spec.headings_deg[mi] != d.source_heading_deg) ++mi;
               const StoredCondition& sc = conds[mi];
-              engine::DirectionalTransfer t{sc.wave_frequency, transfer_squared(sc, k, point, d.mirrored, g),
+              engine::DirectionalTransfer t{sc.wave_frequency, transfer_squared(sc, k, resolved[c], d.mirrored, g),
                                             d.direction_deg, d.weight};
               dropped = std::max(dropped, engine::drop_missing(t));
               transfers[c].push_back(std::move(t));

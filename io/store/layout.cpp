@@ -25,6 +25,9 @@ constexpr const char* kDimensionWithoutVariable = "This is a netCDF dimension bu
 const std::vector<std::string> kDofNames = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 const std::vector<std::string> kComplexNames = {"re", "im"};
 const std::vector<std::string> kLoadComponentNames = {"V2", "V3", "V4", "V5", "V6"};
+const std::vector<std::string> kPointComponentNames = {"x_displacement", "y_displacement", "z_displacement",
+                                                       "x_velocity",     "y_velocity",     "z_velocity",
+                                                       "x_acceleration", "y_acceleration", "z_acceleration"};
 
 std::string join(const std::string& a, const std::string& b) { return a == "/" ? "/" + b : a + "/" + b; }
 
@@ -239,6 +242,21 @@ class Creator {
     return id;
   }
 
+  // A text variable over `dims`, written at creation.
+  void string_variable(hid_t loc, const std::string& group, const std::string& name, const std::string& dim,
+                       const std::vector<std::string>& values, const ScaleScope& scope, const std::string& long_name) {
+    const h5::Where w{file_, join(group, name)};
+    h5::Dataspace space = h5::simple_space({static_cast<hsize_t>(values.size())}, w);
+    h5::Datatype type = h5::vlen_string_type();
+    h5::PropertyList dcpl = dataset_create_plist(w);
+    h5::Dataset d(h5::check_id(
+        H5Dcreate2(loc, name.c_str(), type.get(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), w,
+        "H5Dcreate2"));
+    h5::write_all_strings(d.get(), values, w);
+    attach(d.get(), {dim}, scope, w);
+    h5::write_attribute(d.get(), "long_name", long_name, w);
+  }
+
   void attach(hid_t dataset, const std::vector<std::string>& dims, const ScaleScope& scope,
               const h5::Where& w) {
     for (std::size_t i = 0; i < dims.size(); ++i) {
@@ -392,6 +410,12 @@ class Creator {
       scope.scales["pressure_point"] =
           bare_dimension(g.get(), gpath, "pressure_point", h.pressure_point_x.size());
     }
+    if (!h.point_name.empty()) {
+      scope.scales["point"] = string_scale(g.get(), gpath, "point", h.point_name, "point name ([[points]])");
+      scope.scales["point_component"] =
+          string_scale(g.get(), gpath, "point_component", kPointComponentNames,
+                       "x, y, z displacement, velocity and acceleration of a point");
+    }
     auto vector_variable = [&](const std::string& name, const std::string& dim,
                                const std::vector<double>& values, const std::string& long_name) {
       h5::Dataset d =
@@ -409,8 +433,15 @@ class Creator {
       vector_variable("pressure_point_z", "pressure_point", h.pressure_point_z,
                       "pressure point z, positive up");
     }
+    if (!h.point_name.empty()) {
+      vector_variable("point_x", "point", h.point_x, "point x, positive aft of the origin");
+      vector_variable("point_y", "point", h.point_y, "point y, positive to starboard");
+      vector_variable("point_z", "point", h.point_z, "point z, positive up from the waterline");
+      string_variable(g.get(), gpath, "point_roles", "point", h.point_roles, scope,
+                      "the point's roles: motion (point_motion), relative (relative_motion) or both");
+    }
     for (const VariableDescriptor& v : condition_variables()) {
-      if (v.placement == Placement::hull_group && v.is_enabled(spec_))
+      if (v.placement == Placement::hull_group && v.is_enabled(spec_) && stored_for_hull(spec_, v, index))
         condition_variable(g.get(), gpath, v, scope, index);
     }
     for (const HullTable& t : h.tables) create_table(g.get(), gpath, t, scope, index);
@@ -615,7 +646,8 @@ void create_hull_table(const OpenStore& store, std::size_t hull_index, const Hul
   for (const char* n :
        {"hull", "heading", "froude_number", "wave_steepness", "wavelength_ratio", "dof", "complex"})
     add(root_scope, "/", n);
-  for (const char* n : {"station", "cut", "load_component", "pressure_point"}) add(hull_scope, gpath, n);
+  for (const char* n : {"station", "cut", "load_component", "pressure_point", "point", "point_component"})
+    add(hull_scope, gpath, n);
   h5::Group g = h5::open_group(store.file(), gpath, {store.path(), gpath});
   const h5::Where w{store.path(), gpath + "/" + partial};
   if (h5::link_exists(g.get(), partial)) h5::check(H5Ldelete(g.get(), partial.c_str(), H5P_DEFAULT), w, "H5Ldelete");
@@ -686,6 +718,13 @@ StoreSpec read_spec(hid_t file, const std::string& path) {
       h.pressure_point_x = read_doubles(g.get(), "pressure_point_x", gw);
       h.pressure_point_y = read_doubles(g.get(), "pressure_point_y", gw);
       h.pressure_point_z = read_doubles(g.get(), "pressure_point_z", gw);
+    }
+    if (h5::link_exists(g.get(), "point")) {
+      h.point_name = read_strings(g.get(), "point", gw);
+      h.point_x = read_doubles(g.get(), "point_x", gw);
+      h.point_y = read_doubles(g.get(), "point_y", gw);
+      h.point_z = read_doubles(g.get(), "point_z", gw);
+      h.point_roles = read_strings(g.get(), "point_roles", gw);
     }
     for (const std::string& item : link_names(g.get(), gw)) {
       H5O_info_t info;
@@ -840,6 +879,11 @@ void OpenStore::open_variables() {
     var.descriptor = &v;
     const std::size_t n = v.placement == Placement::root ? 1 : spec_.hulls.size();
     for (std::size_t h = 0; h < n; ++h) {
+      if (!stored_for_hull(spec_, v, h)) {  // an empty slot: present(h) is false
+        var.datasets.emplace_back();
+        var.paths.emplace_back();
+        continue;
+      }
       const std::string p =
           v.placement == Placement::root
               ? "/" + v.name

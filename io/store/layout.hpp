@@ -40,6 +40,8 @@ class OpenStore {
     const std::string& path(std::size_t hull) const {
       return descriptor->placement == Placement::root ? paths[0] : paths[hull];
     }
+    // Whether hull `hull` has this variable (stored_for_hull: not a hull without [[points]]).
+    bool present(std::size_t hull) const { return dataset(hull) >= 0; }
   };
 
   // Creates the store with every group, dimension, variable and attribute (NaN / 0 filled), under

@@ -58,6 +58,10 @@ std::vector<std::string> hull_differences(const HullInfo& a, const HullInfo& b) 
   vector_field("pressure_point_x", a.pressure_point_x, b.pressure_point_x);
   vector_field("pressure_point_y", a.pressure_point_y, b.pressure_point_y);
   vector_field("pressure_point_z", a.pressure_point_z, b.pressure_point_z);
+  vector_field("point_x", a.point_x, b.point_x);
+  vector_field("point_y", a.point_y, b.point_y);
+  vector_field("point_z", a.point_z, b.point_z);
+  if (a.point_name != b.point_name || a.point_roles != b.point_roles) d.push_back("point names or roles");
   for (const NumericAttribute& x : a.attributes) {
     auto y = std::find_if(b.attributes.begin(), b.attributes.end(), [&](const NumericAttribute& n) { return n.name == x.name; });
     if (y == b.attributes.end()) {
@@ -189,6 +193,7 @@ void copy_all(const std::vector<detail::OpenStore>& stores, const std::vector<st
     const detail::OpenStore& from = stores[owner[id]];
     for (std::size_t vi = 0; vi < vars.size(); ++vi) {
       const VariableDescriptor& v = *vars[vi].descriptor;
+      if (!vars[vi].present(c.hull)) continue;
       if (v.scope != Scope::condition) {
         const std::size_t key =
             v.scope == Scope::hull

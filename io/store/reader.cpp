@@ -114,6 +114,10 @@ std::vector<double> StoreReader::values(const std::string& variable, std::size_t
   const engine::ConditionIndex c = impl_->index(condition_id);
   const detail::OpenStore::Variable* v = impl_->find(variable);
   if (v == nullptr) throw StoreError(impl_->store.path(), "/" + variable, "no such per-condition variable");
+  if (!v->present(c.hull)) {
+    throw StoreError(impl_->store.path(), "/" + variable,
+                     "hull '" + spec().hulls[c.hull].name + "' stores no '" + variable + "' (it has no [[points]])");
+  }
   if (v->descriptor->type == h5::ElementType::text) {
     throw StoreError(impl_->store.path(), v->path(c.hull), "a text variable: use text()");
   }
@@ -141,6 +145,7 @@ std::vector<std::string> StoreReader::verify() const {
     for (std::size_t id = 0; id < g.size(); ++id) {
       std::vector<hsize_t> start, count;
       const engine::ConditionIndex c = g.index(id);
+      if (!v.present(c.hull)) continue;
       store.slab(v, c, start, count);
       start.push_back(c.hull);
       if (!seen.insert(start).second) continue;
@@ -210,6 +215,11 @@ StoredCondition StoreReader::condition(std::size_t condition_id) const {
   out.motion = to_complex(values("motion", condition_id));
   if (s.loads) out.load = to_complex(values("load", condition_id));
   if (s.pressures) out.pressure = to_complex(values("pressure", condition_id));
+  if (!s.hulls[out.index.hull].point_name.empty()) {
+    out.point_motion = to_complex(values("point_motion", condition_id));
+    out.relative_motion = to_complex(values("relative_motion", condition_id));
+  }
+  out.added_resistance = values("added_resistance", condition_id);
   if (s.coefficients) {
     out.added_mass = values("added_mass", condition_id);
     out.damping = values("damping", condition_id);

@@ -27,6 +27,10 @@ struct StoredCondition {
   std::vector<std::complex<double>> motion;    // [w * 6 + j], as engine::ConditionResult
   std::vector<std::complex<double>> load;      // [(w * n_cuts + c) * 5 + v]; empty without loads
   std::vector<std::complex<double>> pressure;  // [w * n_points + p]; empty without pressures
+  // As engine::ConditionResult; empty for a hull without [[points]] (HullInfo::point_name).
+  std::vector<std::complex<double>> point_motion;     // [(w * n_points + p) * 9 + c]
+  std::vector<std::complex<double>> relative_motion;  // [w * n_points + p]
+  std::vector<double> added_resistance;               // [w]
   // As engine::ConditionResult; empty unless the store has coefficients.
   std::vector<double> added_mass, damping, viscous_roll_damping, restoring, mass_matrix;
   std::vector<std::complex<double>> excitation;

@@ -1,5 +1,6 @@
 #include "io/store/schema.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <limits>
@@ -289,6 +290,52 @@ std::vector<VariableDescriptor> make_condition_variables() {
                coefficients,
                [](const ConditionResult& r) { return r.mass_matrix; },
                nullptr});
+  // The motions of the hull's [[points]] (docs/theory/point-motion.md), and the added resistance.
+  auto points = [](const StoreSpec& s) {
+    return std::any_of(s.hulls.begin(), s.hulls.end(), [](const HullInfo& h) { return !h.point_name.empty(); });
+  };
+  t.push_back({"point_motion",
+               Placement::hull_group,
+               Scope::condition,
+               {"wavelength_ratio", "point", "point_component", "complex"},
+               ElementType::f64,
+               kNaN,
+               "m m-1, m s-1 m-1, m s-2 m-1 by point_component",
+               "rigid-body displacement, velocity and acceleration of the point per wave amplitude, program "
+               "frame axes (x aft, y to starboard, z up); NaN for a point without the motion role",
+               {},
+               {},
+               points,
+               [](const ConditionResult& r) { return complex_values(r.point_motion); },
+               nullptr});
+  t.push_back({"relative_motion",
+               Placement::hull_group,
+               Scope::condition,
+               {"wavelength_ratio", "point", "complex"},
+               ElementType::f64,
+               kNaN,
+               "m m-1",
+               "vertical motion of the local wave relative to the point per wave amplitude, positive when the "
+               "water rises past the point; NaN for a point without the relative role",
+               {{"relative_motion_wave", "incident"}},
+               {},
+               points,
+               [](const ConditionResult& r) { return complex_values(r.relative_motion); },
+               nullptr});
+  t.push_back({"added_resistance",
+               Placement::root,
+               Scope::condition,
+               {"wavelength_ratio"},
+               ElementType::f64,
+               kNaN,
+               "1",
+               "mean added resistance in regular waves R_aw / (rho g zeta_a^2 B^2 / Lpp), Gerritsma-Beukelman "
+               "radiated energy; NaN in following to quartering seas (heading below 90 or above 270)",
+               {},
+               {},
+               nullptr,
+               [](const ConditionResult& r) { return r.added_resistance; },
+               nullptr});
   return t;
 }
 
@@ -395,6 +442,11 @@ void validate_spec(const StoreSpec& spec, const std::string& file) {
                h.pressure_point_z.size() == h.pressure_point_x.size(),
            label + ": pressure_point_x/y/z differ in length");
     }
+    need(h.point_x.size() == h.point_name.size() && h.point_y.size() == h.point_name.size() &&
+             h.point_z.size() == h.point_name.size() && h.point_roles.size() == h.point_name.size(),
+         label + ": point_name, point_x/y/z and point_roles differ in length");
+    need(std::set<std::string>(h.point_name.begin(), h.point_name.end()).size() == h.point_name.size(),
+         label + ": point names are not unique");
     for (const HullTable& table : h.tables) {
       need(!table.group.empty() && table.group.find('/') == std::string::npos,
            label + ": table group name '" + table.group + "' must be one non-empty name");
@@ -432,11 +484,19 @@ std::size_t dimension_length(const StoreSpec& spec, const std::string& dim, std:
   if (dim == "dof" || dim == "dof_j") return engine::kDegreesOfFreedom;
   if (dim == "complex") return 2;
   if (dim == "load_component") return engine::kLoadComponents;
+  if (dim == "point_component") return engine::kPointMotionComponents;
   const HullInfo& h = spec.hulls.at(hull_index);
   if (dim == "station") return h.station_x.size();
   if (dim == "cut") return h.cut_x.size();
   if (dim == "pressure_point") return h.pressure_point_x.size();
+  if (dim == "point") return h.point_name.size();
   throw StoreError("", "", "unknown dimension '" + dim + "'");
+}
+
+bool stored_for_hull(const StoreSpec& spec, const VariableDescriptor& v, std::size_t hull) {
+  if (v.placement == Placement::root) return true;
+  return std::none_of(v.trailing_dims.begin(), v.trailing_dims.end(),
+                      [&](const std::string& d) { return dimension_length(spec, d, hull) == 0; });
 }
 
 std::vector<hsize_t> chunk_shape(const std::vector<hsize_t>& dims, std::size_t fixed_leading,

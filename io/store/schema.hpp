@@ -67,6 +67,10 @@ struct HullInfo {
   std::vector<double> station_x;  // m
   std::vector<double> cut_x;      // m; one per load cut (required when loads are stored)
   std::vector<double> pressure_point_x, pressure_point_y, pressure_point_z;  // m (required with pressures)
+  // The hull's [[points]] (engine::PreparedHull::points), program frame (m), and their roles
+  // ("motion", "relative" or "motion relative"); empty: the hull stores no point variables.
+  std::vector<std::string> point_name, point_roles;
+  std::vector<double> point_x, point_y, point_z;
   std::vector<HullTable> tables;                                             // written at creation
   friend bool operator==(const HullInfo&, const HullInfo&) = default;
 };
@@ -175,6 +179,10 @@ std::vector<std::string> full_dims(const VariableDescriptor& v);
 
 // The length of a named dimension for a spec (hull-local ones for the given hull).
 std::size_t dimension_length(const StoreSpec& spec, const std::string& dim, std::size_t hull_index);
+
+// Whether hull `hull` holds a dataset of the enabled variable `v`: a hull-group variable is left out
+// for a hull where one of its dimensions is empty (a hull without [[points]] has no point_motion).
+bool stored_for_hull(const StoreSpec& spec, const VariableDescriptor& v, std::size_t hull);
 
 // Chunk shape for a variable whose first `fixed_leading` dims are chunked 1 and the rest full,
 // reduced so that the chunk stays at or below kMaxChunkBytes.

@@ -70,7 +70,7 @@ struct StoreWriter::Impl {
         if (!done[id]) continue;
         const engine::ConditionIndex c = g.index(id);
         const std::size_t key = scope_key(v, c);
-        if (written[i][key]) continue;
+        if (written[i][key] || !var.present(c.hull)) continue;
         std::vector<hsize_t> start, count;
         store.slab(var, c, start, count);
         std::vector<double> values(store.slab_size(var, c.hull));
@@ -127,6 +127,7 @@ struct StoreWriter::Impl {
     for (std::size_t i = 0; i < store.variables().size(); ++i) {
       const auto& var = store.variables()[i];
       const VariableDescriptor& v = *var.descriptor;
+      if (!var.present(c.hull)) continue;  // a hull without [[points]] stores no point variables
       Pending p{i, {}, {}};
       if (v.type == h5::ElementType::text) {
         p.text = v.text ? v.text(r) : std::string();

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "engine/condition/prepared_hull.hpp"
 #include "engine/hull/hydrostatics.hpp"
 #include "engine/loads/hull_pressure.hpp"
 #include "engine/strip/strip_model.hpp"
@@ -87,6 +88,15 @@ StoreSpec store_spec(const SweepConfig& config, const std::vector<engine::ShipMo
     const engine::Hydrostatics hs = engine::compute_hydrostatics(m.hull, m.mass, m.model);
     spec.hulls.push_back(
         make_hull_info(config.hulls[i].name, m.title, config.hulls[i].file, config.hulls[i].file_sha256, m.hull, hs, m.model));
+    HullInfo& info = spec.hulls.back();
+    const std::vector<engine::PreparedPoint> points = engine::prepared_points(m.points, hs.origin_from_fp);
+    for (std::size_t p = 0; p < points.size(); ++p) {
+      info.point_name.push_back(m.points[p].name);
+      info.point_x.push_back(points[p].at.x);
+      info.point_y.push_back(points[p].at.y);
+      info.point_z.push_back(points[p].at.z);
+      info.point_roles.push_back(points[p].motion && points[p].relative ? "motion relative" : points[p].motion ? "motion" : "relative");
+    }
     if (config.outputs.pressures) {
       for (const engine::PressurePoint& p : engine::pressure_points(engine::make_strip_model(m), m.hull, m.options.pressure_sections)) {
         spec.hulls.back().pressure_point_x.push_back(p.x);
@@ -144,6 +154,17 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
     if (!same_layout) {
       throw StoreError(request.store, "", "the config's hulls or condition axes differ from the store's, so its conditions cannot be "
                                           "resumed even with --force; start a new store (another --out, or delete this one)");
+    }
+    // The points shape and fill point_motion and relative_motion: a changed point would mix two sets.
+    const StoreSpec fresh = store_spec(config, ships);
+    for (std::size_t i = 0; i < config.hulls.size(); ++i) {
+      const HullInfo &a = stored.hulls[i], &b = fresh.hulls[i];
+      if (a.point_name != b.point_name || a.point_x != b.point_x || a.point_y != b.point_y || a.point_z != b.point_z ||
+          a.point_roles != b.point_roles) {
+        throw StoreError(request.store, "", "hull '" + a.name + "': the config's [[points]] differ from the store's, so its "
+                                            "conditions cannot be resumed even with --force; start a new store (another --out, "
+                                            "or delete this one)");
+      }
     }
   } else {
     bool replace = request.overwrite;

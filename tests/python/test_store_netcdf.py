@@ -136,6 +136,42 @@ class StoreOpensAsNetcdf(unittest.TestCase):
                                     np.testing.assert_array_equal(load[hd, fn, st], expected_slab(2, cid, (4, 3, 5, 2)))
                                     np.testing.assert_array_equal(pressure[hd, fn, st], expected_slab(3, cid, (4, 4, 2)))
 
+    def test_point_variables_open_with_both_engines_and_a_hull_without_points_has_none(self):
+        for engine in ENGINES:
+            with self.subTest(engine=engine):
+                with xr.open_dataset(self.whole, engine=engine, group="hulls/wigley_I") as g:
+                    self.assertEqual(g["point_motion"].dims, ("heading", "froude_number", "wave_steepness",
+                                                              "wavelength_ratio", "point", "point_component", "complex"))
+                    self.assertEqual(g["relative_motion"].dims, ("heading", "froude_number", "wave_steepness",
+                                                                 "wavelength_ratio", "point", "complex"))
+                    self.assertEqual(list(g["point"].values), ["bridge", "bow keel"])
+                    self.assertEqual(list(g["point_component"].values),
+                                     [f"{a}_{q}" for q in ["displacement", "velocity", "acceleration"] for a in "xyz"])
+                    self.assertEqual(list(g["point_roles"].values), ["motion", "motion relative"])
+                    np.testing.assert_array_equal(g["point_x"].values, [-40.0, -49.5])
+                    np.testing.assert_array_equal(g["point_z"].values, [12.0, -6.25])
+                    self.assertEqual(g["point_x"].attrs["units"], "m")
+                    self.assertEqual(g["relative_motion"].attrs["relative_motion_wave"], "incident")
+                    self.assertEqual(g["relative_motion"].attrs["units"], "m m-1")
+                    self.assertIn("long_name", g["point_motion"].attrs)
+                    for hd in range(3):
+                        for fn in range(2):
+                            for st in range(2):
+                                cid = condition_id(0, hd, fn, st)
+                                np.testing.assert_array_equal(g["point_motion"].values[hd, fn, st],
+                                                              expected_slab(7, cid, (4, 2, 9, 2)))
+                                np.testing.assert_array_equal(g["relative_motion"].values[hd, fn, st],
+                                                              expected_slab(8, cid, (4, 2, 2)))
+                with xr.open_dataset(self.whole, engine=engine, group="hulls/box_barge") as g:
+                    for name in ["point_motion", "relative_motion", "point", "point_x", "point_roles"]:
+                        self.assertNotIn(name, g.variables, name)
+                    self.assertNotIn("point", g.dims)
+                with xr.open_dataset(self.whole, engine=engine) as ds:
+                    self.assertEqual(ds["added_resistance"].dims, ("hull", "heading", "froude_number", "wave_steepness",
+                                                                   "wavelength_ratio"))
+                    np.testing.assert_array_equal(ds["added_resistance"].values[1, 2, 1, 0],
+                                                  expected_slab(9, condition_id(1, 2, 1, 0), (4,)))
+
     def test_a_partial_store_reads_nan_and_done_zero_where_not_committed(self):
         for engine in ENGINES:
             with self.subTest(engine=engine):
@@ -193,6 +229,10 @@ class StoreOpensAsNetcdf(unittest.TestCase):
                 with xr.open_dataset(master, engine=engine, group="hulls/box_barge") as m, \
                         xr.open_dataset(self.whole, engine=engine, group="hulls/box_barge") as w:
                     np.testing.assert_array_equal(m["load"].values, w["load"].values)
+                with xr.open_dataset(master, engine=engine, group="hulls/wigley_I") as m, \
+                        xr.open_dataset(self.whole, engine=engine, group="hulls/wigley_I") as w:
+                    for name in ["point_motion", "relative_motion", "point_x", "point_roles"]:
+                        np.testing.assert_array_equal(m[name].values, w[name].values)
         with h5py.File(master, "r") as f:
             self.assertTrue(f["motion"].is_virtual)
         subprocess.run(["ncdump", "-h", master], check=True, capture_output=True)

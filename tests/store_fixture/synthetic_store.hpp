@@ -4,8 +4,9 @@
 //
 // Every floating-point value is exact in binary: element e (row-major over the variable's
 // trailing dimensions, re/im interleaved) of kind k for key n is 1000 k + n + e / 1024, where n
-// is the condition id (motion k=1, load k=2, pressure k=3), the (hull, heading, Fn) triple index
-// (encounter_frequency k=4) or the hull index (wave_frequency k=5, wavenumber k=6).
+// is the condition id (motion k=1, load k=2, pressure k=3, point_motion k=7, relative_motion k=8,
+// added_resistance k=9), the (hull, heading, Fn) triple index (encounter_frequency k=4) or the hull
+// index (wave_frequency k=5, wavenumber k=6).
 // tests/python/store_expected.py repeats these formulas.
 #include <cmath>
 #include <complex>
@@ -31,7 +32,8 @@ inline double noise(std::uint64_t x) {
 }
 
 // 2 hulls x 3 headings x 2 Froude numbers x 2 steepnesses = 24 conditions, 4 wavelength ratios,
-// loads at 3 cuts, pressures at 4 points. `variant` changes the config text and hash.
+// loads at 3 cuts, pressures at 4 points; two [[points]] on the first hull, none on the second (which
+// then stores no point variables). `variant` changes the config text and hash.
 // `pressure_points` enlarges the pressure slab (the full-disk test uses it).
 inline io::StoreSpec synthetic_spec(int variant = 0, std::size_t pressure_points = 4) {
   io::StoreSpec s;
@@ -61,6 +63,13 @@ inline io::StoreSpec synthetic_spec(int variant = 0, std::size_t pressure_points
       hull.pressure_point_x.push_back(-10.0 + static_cast<double>(p));
       hull.pressure_point_y.push_back(0.5 * static_cast<double>(p));
       hull.pressure_point_z.push_back(-1.0 - 0.25 * static_cast<double>(p));
+    }
+    if (h == 0) {
+      hull.point_name = {"bridge", "bow keel"};
+      hull.point_x = {-40.0, -49.5};
+      hull.point_y = {2.5, 0.0};
+      hull.point_z = {12.0, -6.25};
+      hull.point_roles = {"motion", "motion relative"};
     }
     s.hulls.push_back(hull);
   }
@@ -100,6 +109,11 @@ inline engine::ConditionResult synthetic_result(const io::StoreSpec& spec, std::
   r.n_pressure_points = hull.pressure_point_x.size();
   for (std::size_t e = 0; e < nw * r.n_pressure_points; ++e)
     r.pressure.push_back({v(3, id, 2 * e), v(3, id, 2 * e + 1)});
+  r.n_points = hull.point_name.size();
+  for (std::size_t e = 0; e < nw * r.n_points * engine::kPointMotionComponents; ++e)
+    r.point_motion.push_back({v(7, id, 2 * e), v(7, id, 2 * e + 1)});
+  for (std::size_t e = 0; e < nw * r.n_points; ++e) r.relative_motion.push_back({v(8, id, 2 * e), v(8, id, 2 * e + 1)});
+  for (std::size_t w = 0; w < nw; ++w) r.added_resistance.push_back(v(9, id, w));
   r.roll.iterations = static_cast<int>(id % 7);
   r.roll.max_roll_amplitude = 0.001 * static_cast<double>(id);
   r.roll.b44_equivalent = 7000.0 + static_cast<double>(id);

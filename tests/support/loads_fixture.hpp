@@ -84,7 +84,7 @@ inline LoadsCase loads_case(engine::Hull hull, std::vector<engine::SectionMass> 
   analysis.transom_section = static_cast<int>(hull.strips().size());
   const engine::Hull copy = hull;
   engine::ShipModel ship{"loads", std::move(hull), masses, {}, {headings, froude_numbers, {50.0}, ratios},
-                         analysis, model};
+                         analysis, model, {}};
   std::vector<double> grid = focused_frequency_grid(copy, headings, froude_numbers, ratios, frequencies);
   engine::SectionTable table = engine::build_section_table(
       engine::section_table_input(copy, grid, engine::IrregularFrequencyTreatment::lid));

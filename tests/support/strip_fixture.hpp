@@ -27,7 +27,7 @@ inline SolvedHull wigley_case(const WigleyParticulars& w, int stations, int offs
   engine::AnalysisOptions analysis;
   analysis.end_terms = end_terms;
   analysis.transom_section = stations - 2;
-  engine::ShipModel ship{"wigley", hull, mass, {}, {headings, froude_numbers, {50.0}, ratios}, analysis, model};
+  engine::ShipModel ship{"wigley", hull, mass, {}, {headings, froude_numbers, {50.0}, ratios}, analysis, model, {}};
   std::vector<double> grid = focused_frequency_grid(hull, headings, froude_numbers, ratios, frequencies);
   engine::SectionTable table = engine::build_section_table(
       engine::section_table_input(hull, grid, engine::IrregularFrequencyTreatment::lid, options));

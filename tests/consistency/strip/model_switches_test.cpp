@@ -31,7 +31,7 @@ test::SolvedHull wigley(double zg_minus_zb, const ModelOptions& model, const std
   const Buoyancy b = compute_buoyancy(hull);
   const WholeShipMass mass{1025.0 * b.volume, 0.35 * w.beam, 0.25 * w.lpp, 0.25 * w.lpp, 0.0, b.zb + zg_minus_zb, std::nullopt};
   const std::vector<double> headings{180.0}, ratios{kLongRatio};
-  ShipModel ship{"wigley", hull, mass, {}, {headings, froude_numbers, {50.0}, ratios}, {}, model};
+  ShipModel ship{"wigley", hull, mass, {}, {headings, froude_numbers, {50.0}, ratios}, {}, model, {}};
   SectionTable table = build_section_table(section_table_input(
       hull, test::focused_frequency_grid(hull, headings, froude_numbers, ratios, 30), IrregularFrequencyTreatment::lid, {}));
   PreparedHull prepared = make_prepared_hull(ship, std::move(table));

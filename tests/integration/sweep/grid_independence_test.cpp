@@ -51,7 +51,7 @@ TEST(SweepGridIndependence, HeadSeasAtFroudePointTwoAgreeAloneAndInAWiderSweep) 
   const Buoyancy buoyancy = compute_buoyancy(hull);
   AnalysisOptions options;
   options.frequency_grid.count = 16;
-  const ShipModel ship{"wigley", hull, WholeShipMass{1025.0 * buoyancy.volume, 0.105, 0.75, 0.75, 0.0, buoyancy.zb, std::nullopt}, {}, {}, options, {}};
+  const ShipModel ship{"wigley", hull, WholeShipMass{1025.0 * buoyancy.volume, 0.105, 0.75, 0.75, 0.0, buoyancy.zb, std::nullopt}, {}, {}, options, {}, {}};
   const std::vector<double> ratios{0.5, 0.75, 1.0, 1.25, 1.5, 2.0};
   // Alone: head seas, Fn 0.2, these wavelengths only (|omega_e| sqrt(L/g) 1.9-5.1).
   const ConditionMatrix alone{{180.0}, {0.2}, {50.0}, ratios};

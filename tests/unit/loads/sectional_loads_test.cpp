@@ -12,7 +12,7 @@ namespace {
 
 ShipModel ship_with(MassModel mass) {
   const Hull hull = test::box_barge_hull(10.0, 2.0, 0.5, 6);
-  return ShipModel{"box", hull, std::move(mass), {}, {}, {}, {}};
+  return ShipModel{"box", hull, std::move(mass), {}, {}, {}, {}, {}};
 }
 
 TEST(RequireSectionalMass, RejectsWholeShipMassWithAMessageNamingTheCardSets) {

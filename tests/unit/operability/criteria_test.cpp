@@ -67,6 +67,24 @@ TEST(Criteria, APointNeedsEachCoordinateOnce) {
   EXPECT_NE(e.find("points[0].y_m: missing"), std::string::npos) << e;
 }
 
+TEST(Criteria, AStoredPointIsKeptForTheStoreAndExcludesAFilePoint) {
+  // stored_point names a point of the store's [[points]]: evaluate_operability checks it per hull
+  // (tests/integration/store/point_outputs_store_test.cpp).
+  const std::string head = "schema = \"seasweep-criteria-1\"\nname = \"x\"\n[[criteria]]\nquantity = \"slamming_probability\"\n";
+  const Criteria c = parse_criteria(head + "stored_point = \"bow keel\"\nlimit = 0.03\n", "c.toml");
+  EXPECT_TRUE(c.criteria.at(0).stored);
+  EXPECT_EQ(c.criteria.at(0).point, "bow keel");
+  const std::string both = error_of(head + "stored_point = \"bow keel\"\npoint = \"bow\"\nlimit = 0.03\n");
+  EXPECT_NE(both.find("c.toml:5:16: criteria[0].stored_point: give either point (the file's [[points]]) or stored_point"),
+            std::string::npos)
+      << both;
+  const std::string empty = error_of(head + "stored_point = \"\"\nlimit = 0.03\n");
+  EXPECT_NE(empty.find("criteria[0].stored_point: is empty"), std::string::npos) << empty;
+  const std::string roll = error_of("schema = \"seasweep-criteria-1\"\nname = \"x\"\n[[criteria]]\nquantity = \"rms_roll_deg\"\n"
+                                    "stored_point = \"bridge\"\nlimit = 6.0\n");
+  EXPECT_NE(roll.find("criteria[0].stored_point: rms_roll_deg takes no point"), std::string::npos) << roll;
+}
+
 TEST(OchiProbabilities, ReduceToTheRayleighExceedanceOfTheDraftAndFreeboard) {
   // A Rayleigh-distributed amplitude exceeds a with probability exp(-a^2 / (2 m0)); with no threshold
   // velocity slamming is the keel's emergence.

@@ -35,6 +35,7 @@ void expect_equal_stores(const std::string& a, const std::string& b) {
   for (std::size_t id = 0; id < ra.grid().size(); ++id) {
     for (const VariableDescriptor& v : condition_variables()) {
       if (!v.is_enabled(ra.spec())) continue;
+      if (!stored_for_hull(ra.spec(), v, ra.grid().index(id).hull)) continue;  // a hull without [[points]]
       if (v.type == h5::ElementType::text) {
         EXPECT_EQ(ra.text(v.name, id), rb.text(v.name, id)) << v.name << " " << id;
       } else {

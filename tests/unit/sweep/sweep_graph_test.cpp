@@ -41,7 +41,7 @@ ShipModel wigley_ship(int stations, bool bad_transom = false) {
   options.end_terms = bad_transom;
   options.transom_section = bad_transom ? 999 : 0;
   options.frequency_grid.count = 12;  // a coarse grid keeps the test fast; accuracy is not under test here
-  return ShipModel{"w", hull, WholeShipMass{1025.0 * b.volume, 0.105, 0.75, 0.75, 0.0, b.zb, std::nullopt}, {}, {}, options, {}};
+  return ShipModel{"w", hull, WholeShipMass{1025.0 * b.volume, 0.105, 0.75, 0.75, 0.0, b.zb, std::nullopt}, {}, {}, options, {}, {}};
 }
 
 SweepControl threads(int n) {
