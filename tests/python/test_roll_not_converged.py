@@ -22,6 +22,22 @@ import plot_rao  # noqa: E402
 import read_store  # noqa: E402
 
 MESSAGE = "roll iteration: did not converge in 50 evaluations"
+# A centreplane point and one off it, each with both roles (docs/hull-format.md).
+POINTS = """
+[[points]]
+name = "bow keel"
+x_from_fp_m = 15.0
+y_m = 0.0
+z_m = -4.0
+roles = ["motion", "relative"]
+
+[[points]]
+name = "bridge wing"
+x_from_fp_m = 40.0
+y_m = 8.0
+z_m = 12.0
+roles = ["motion", "relative"]
+"""
 
 
 class RollNotConverged(unittest.TestCase):
@@ -90,7 +106,7 @@ class FrigateCommandLine(unittest.TestCase):
             text = f.read()
         config = os.path.join(cls.dir, "frigate.toml")
         with open(config, "w") as f:
-            f.write(text + "\n[numerics]\nfrequency_count = 16\nroll_max_iterations = 2\n")
+            f.write(text + "\n[numerics]\nfrequency_count = 16\nroll_max_iterations = 2\n" + POINTS)
         cls.store = os.path.join(cls.dir, "frigate.h5")
         cls.sweep = st.run(["sweep", config, "--out", cls.store, "--threads", "2", "-q"], check=False)
 
@@ -116,6 +132,23 @@ class FrigateCommandLine(unittest.TestCase):
             motion = f["motion"][0, 0, 0, 0]
         self.assertTrue(np.isnan(motion[:, [1, 3, 5], :]).all())
         self.assertTrue(np.isfinite(motion[:, [0, 2, 4], :]).all())
+
+    def test_points_keep_what_needs_no_roll_and_added_resistance_is_kept(self):
+        # Off the centreplane every component involves roll or yaw; on it only the y components do.
+        with h5py.File(self.store, "r") as f:
+            group = f["hulls"][list(f["hulls"].keys())[0]]
+            self.assertEqual([n.decode() if isinstance(n, bytes) else n for n in group["point"][()]],
+                             ["bow keel", "bridge wing"])
+            points = group["point_motion"][0, 0, 0]      # wavelength, point, component, complex
+            relative = group["relative_motion"][0, 0, 0]  # wavelength, point, complex
+            added = f["added_resistance"][0, 0, 0, 0]
+        y_components = [1, 4, 7]
+        self.assertTrue(np.isnan(points[:, 0, y_components, :]).all())
+        self.assertTrue(np.isfinite(points[:, 0, [0, 2, 3, 5, 6, 8], :]).all())
+        self.assertTrue(np.isfinite(relative[:, 0, :]).all())
+        self.assertTrue(np.isnan(points[:, 1]).all())
+        self.assertTrue(np.isnan(relative[:, 1]).all())
+        self.assertTrue(np.isfinite(added).all())
 
     def test_the_rao_table_export_refuses_it(self):
         p = st.run(["export", self.store, "--format", "rao-table", "--out", os.path.join(self.dir, "raos") + "/"], check=False)
