@@ -2,6 +2,7 @@
 // (tests/data/wigley/README.md; docs/validation.md, "Added resistance").
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -42,6 +43,15 @@ constexpr double kPeakTolerance = 0.20;
 
 bool in_band(const Peak& p) { return (p.model == "I" || p.model == "III") && p.fn == 0.2; }
 
+// At Fn 0.3 the radiated-energy method on strip-theory motions over-predicts these slender hulls: an
+// independent Gerritsma-Beukelman implementation on the same hulls gives 1.9 (I) and 2.4 (III) times
+// the measured peak (docs/validation.md, "Added resistance"). The band is that known accuracy: above
+// the measurement and below 2.5 times it. Fn 0.4 is not asserted (the measured peaks fall with speed
+// on Wigley I, a record the source calls noisy, where the method's rise).
+constexpr double kHighSpeedOverPrediction = 2.5;
+
+bool in_high_speed_band(const Peak& p) { return (p.model == "I" || p.model == "III") && p.fn == 0.3; }
+
 std::vector<double> ratios() {
   std::vector<double> r;
   for (int i = 0; i <= 40; ++i) r.push_back(0.5 + 0.05 * i);
@@ -52,6 +62,7 @@ TEST(WigleyAddedResistance, PeaksInHeadWavesOfTheSlenderHullsAtModerateSpeedAgre
   const std::vector<Peak> peaks = measured_peaks();
   ASSERT_EQ(peaks.size(), 9u) << "the Raw_peak rows of the data file";
   std::map<std::string, test::SolvedHull> hulls;
+  std::map<std::pair<std::string, double>, double> computed;  // (model, Fn) -> peak
   for (const Peak& p : peaks) {
     if (!hulls.count(p.model))
       hulls.emplace(p.model,
@@ -69,6 +80,21 @@ TEST(WigleyAddedResistance, PeaksInHeadWavesOfTheSlenderHullsAtModerateSpeedAgre
                 p.model.c_str(), p.fn, peak, at, p.measured, peak / p.measured);
     if (in_band(p)) {
       EXPECT_NEAR(peak / p.measured, 1.0, kPeakTolerance) << "Wigley " << p.model << " Fn " << p.fn;
+    }
+    if (in_high_speed_band(p)) {
+      EXPECT_GT(peak / p.measured, 1.0) << "Wigley " << p.model << " Fn " << p.fn;
+      EXPECT_LT(peak / p.measured, kHighSpeedOverPrediction) << "Wigley " << p.model << " Fn " << p.fn;
+    }
+    computed[{p.model, p.fn}] = peak;
+  }
+  // The method ranks the slender hulls as the tank does at Fn 0.2 and 0.3: Wigley I (U-shaped
+  // sections, alpha = 1) above III.
+  for (double fn : {0.2, 0.3}) EXPECT_GT(computed.at({"I", fn}), computed.at({"III", fn})) << "Fn " << fn;
+  for (const Peak& p : peaks) {
+    if (p.model == "I" && (p.fn == 0.2 || p.fn == 0.3)) {
+      const auto iii = std::find_if(peaks.begin(), peaks.end(), [&](const Peak& q) { return q.model == "III" && q.fn == p.fn; });
+      ASSERT_NE(iii, peaks.end());
+      EXPECT_GT(p.measured, iii->measured) << "the measured ranking at Fn " << p.fn;
     }
   }
 }
