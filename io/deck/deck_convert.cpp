@@ -240,6 +240,10 @@ Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std
     fail("model", "switches other than the defaults", "the default [model] switches (a deck has no cards for them; "
                                                       "docs/theory/model-switches.md)");
   }
+  if (!m.points.empty()) {
+    fail("points", std::to_string(m.points.size()) + " [[points]]",
+         "no [[points]] (a deck has no cards for them; give them in a sweep config's [[points]] instead)");
+  }
 
   Ship d;
   d.prntop = m.options.print == engine::PrintOption::min ? "MIN" : "MAX";

@@ -29,7 +29,7 @@ std::vector<LoadedShip> load_deck_ships(const std::string& path, double water_de
 
 // The deck cards for a model. Raises InputError (file = `source`) where the deck format cannot
 // hold the model: unequal offset counts (NUT), a whole-ship LCG away from the LCB (Set 9 has no
-// LCG), a sectional mass count other than NST, non-integer lambda/H, or Ikeda roll damping.
+// LCG), a sectional mass count other than NST, non-integer lambda/H, Ikeda roll damping, or [[points]].
 // `roll_damping = "none"` is written as IDAMP = 2, IPRCNT = 1 with B2 = B3 = 0 spread evenly: the same physics.
 Ship deck_ship_from_model(const engine::ShipModel& model, DeckUnits units, const std::string& source);
 

@@ -125,6 +125,14 @@ TEST(DeckConversion, RefusesWhatADeckCannotHold) {
   EXPECT_NO_THROW(deck_ship_from_model(toml, DeckUnits::kMetersNewtons, "w.toml"));
   toml.model.pitch_restoring_volume_term = true;  // a deck has no card for a model switch
   EXPECT_THROW(deck_ship_from_model(toml, DeckUnits::kMetersNewtons, "w.toml"), InputError);
+  toml.model = {};
+  toml.points = {{"bridge", 0.9, 0.0, 0.3, true, false}};  // nor for [[points]]
+  try {
+    deck_ship_from_model(toml, DeckUnits::kMetersNewtons, "w.toml");
+    ADD_FAILURE() << "a hull with [[points]] was written as a deck";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no [[points]]"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
