@@ -8,6 +8,7 @@
 
 #include "io/errors.hpp"
 #include "io/export/export_support.hpp"
+#include "tests/store_fixture/synthetic_store.hpp"
 #include "tests/unit/export/export_test_store.hpp"
 
 namespace seasweep::io {
@@ -187,6 +188,51 @@ TEST(CsvExport, NeutralisesAHullNameThatLooksLikeAFormulaAndLeavesNegativeNumber
     negative = negative || csv.at(r, "imag").rfind("-", 0) == 0 || csv.at(r, "real").rfind("-", 0) == 0;
   }
   EXPECT_TRUE(negative) << "the fixture has negative numbers, which stay numbers";
+}
+
+TEST(CsvExport, ListsEachStoredPointForItsRolesByName) {
+  // The synthetic store: hull 0 has "bridge" (motion) and "bow keel" (motion, relative), hull 1 no
+  // points; conditions cycle ok, ok_with_warnings, numerical_failure.
+  testing::TempDir dir;
+  const StoreSpec spec = testing::synthetic_spec();
+  const std::string path = dir.file("points.h5");
+  {
+    StoreWriter w = StoreWriter::create(path, spec);
+    for (std::size_t id = 0; id < spec.grid().size(); ++id) w.write(spec.grid().index(id).hull, testing::synthetic_result(spec, id));
+    w.close();
+  }
+  const StoreReader reader(path);
+  std::ostringstream out;
+  write_csv_export(reader, path, out, {});
+  const Csv csv = parse(out.str());
+  std::size_t bridge = 0, keel_motion = 0, keel_relative = 0;
+  for (std::size_t r = 0; r < csv.rows.size(); ++r) {
+    const std::string q = csv.at(r, "quantity"), where = csv.at(r, "location");
+    if (q != "point_motion" && q != "relative_motion") continue;
+    EXPECT_EQ(csv.at(r, "hull"), "wigley_I");
+    if (q == "relative_motion") {
+      EXPECT_EQ(where, "bow keel");
+      EXPECT_EQ(csv.at(r, "x"), "-49.5");
+      EXPECT_EQ(csv.at(r, "unit"), "m/m");
+      ++keel_relative;
+    } else {
+      ++(where == "bridge" ? bridge : keel_motion);
+    }
+  }
+  // 8 of hull 0's 12 conditions hold data; 4 wavelengths; 9 components per motion point.
+  EXPECT_EQ(bridge, 8u * 4u * 9u);
+  EXPECT_EQ(keel_motion, 8u * 4u * 9u);
+  EXPECT_EQ(keel_relative, 8u * 4u);
+  // The first point row of condition 0: bridge, x_displacement at the first wavelength, 7000 + 0/1024.
+  for (std::size_t r = 0; r < csv.rows.size(); ++r) {
+    if (csv.at(r, "quantity") != "point_motion") continue;
+    EXPECT_EQ(csv.at(r, "component"), "x_displacement");
+    EXPECT_EQ(csv.at(r, "location"), "bridge");
+    EXPECT_EQ(csv.at(r, "unit"), "m/m");
+    EXPECT_DOUBLE_EQ(std::stod(csv.at(r, "real")), testing::synthetic_value(7, 0, 0));
+    EXPECT_DOUBLE_EQ(std::stod(csv.at(r, "imag")), testing::synthetic_value(7, 0, 1));
+    break;
+  }
 }
 
 }  // namespace
