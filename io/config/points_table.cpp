@@ -80,7 +80,8 @@ std::string write_points_table(const std::vector<engine::ShipPointRequest>& poin
 std::vector<engine::ShipPointRequest> merge_points(std::vector<engine::ShipPointRequest> hull,
                                                    const std::vector<engine::ShipPointRequest>& sweep) {
   for (const engine::ShipPointRequest& s : sweep) {
-    auto it = std::find_if(hull.begin(), hull.end(), [&](const engine::ShipPointRequest& h) { return h.name == s.name; });
+    auto it = std::find_if(hull.begin(), hull.end(),
+                           [&](const engine::ShipPointRequest& h) { return h.name == s.name; });
     if (it != hull.end()) {
       *it = s;
     } else {

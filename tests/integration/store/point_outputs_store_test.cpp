@@ -65,14 +65,18 @@ roles = ["relative"]
 
 std::string write_config(const testing::TempDir& dir) {
   const std::string path = dir.file("points.toml");
-  std::ofstream(path) << "[sweep]\nhulls = [\"" SEASWEEP_SOURCE_DIR "/configs/hulls/wigley-1-41.toml\"]\nstore = \"points.h5\"\n\n"
-                         "[conditions]\nheadings_deg = [180.0, 135.0, 90.0]\nfroude_numbers = [0.0, 0.2]\nwave_steepness = [50.0]\n"
-                         "wavelength_ratios = [0.5, 1.0, 1.25, 2.0, 50.0, 100.0]\n\n[numerics]\nfrequency_count = 16\n"
-                      << kPoints;
+  std::ofstream(path)
+      << "[sweep]\nhulls = [\"" SEASWEEP_SOURCE_DIR
+         "/configs/hulls/wigley-1-41.toml\"]\nstore = \"points.h5\"\n\n"
+         "[conditions]\nheadings_deg = [180.0, 135.0, 90.0]\nfroude_numbers = [0.0, 0.2]\nwave_steepness = "
+         "[50.0]\n"
+         "wavelength_ratios = [0.5, 1.0, 1.25, 2.0, 50.0, 100.0]\n\n[numerics]\nfrequency_count = 16\n"
+      << kPoints;
   return path;
 }
 
-std::string sweep(const SweepConfig& config, const std::string& store, const std::atomic<bool>* stop = nullptr,
+std::string sweep(const SweepConfig& config, const std::string& store,
+                  const std::atomic<bool>* stop = nullptr,
                   std::function<void(std::size_t, std::size_t)> progress = {}, bool resume = false) {
   SweepRequest request;
   request.store = store;
@@ -151,7 +155,8 @@ TEST_F(StoredPointOutputs, StoredPointMotionsAreTheRigidBodyKinematicsOfTheStore
         const double px = h.point_x[p], py = h.point_y[p], pz = h.point_z[p];
         const Vector3cd x(m[0] + t5 * pz - t6 * py, m[1] + t6 * px - t4 * pz, m[2] + t4 * py - t5 * px);
         for (int i = 0; i < 3; ++i) {
-          const std::string what = h.point_name[p] + " condition " + std::to_string(id) + " w " + std::to_string(w);
+          const std::string what =
+              h.point_name[p] + " condition " + std::to_string(id) + " w " + std::to_string(w);
           expect_close(stored[i], x(i), what + " displacement");
           expect_close(stored[3 + i], cd(0.0, we) * x(i), what + " velocity");
           expect_close(stored[6 + i], -we * we * x(i), what + " acceleration");
@@ -183,7 +188,8 @@ TEST_F(StoredPointOutputs, StoredRelativeMotionIsTheIncidentWaveMinusTheStoredVe
         // zeta = exp(i k (x cos mu + y sin mu)); X_z = heave + roll y - pitch x.
         const double x = h.point_x[p], y = h.point_y[p];
         const cd zeta = std::exp(cd(0.0, k * (x * std::cos(mu) + y * std::sin(mu))));
-        expect_close(stored, zeta - (m[2] + k * m[3] * y - k * m[4] * x), h.point_name[p] + " condition " + std::to_string(id));
+        expect_close(stored, zeta - (m[2] + k * m[3] * y - k * m[4] * x),
+                     h.point_name[p] + " condition " + std::to_string(id));
       }
     }
   }
@@ -202,9 +208,10 @@ TEST_F(StoredPointOutputs, StoredRelativeMotionVanishesInLongWaves) {
     const double k_lpp = c.wavenumber[w] * lpp;
     for (std::size_t p = 0; p < np; ++p) {
       if (h.point_roles[p].find("relative") == std::string::npos) continue;
-      const double rel = std::abs(c.relative_motion[w * np + p]), half = std::abs(c.relative_motion[(w - 1) * np + p]);
-      const std::string what = h.point_name[p] + " heading " + std::to_string(c.condition.heading_deg) + " Fn " +
-                               std::to_string(c.condition.froude_number);
+      const double rel = std::abs(c.relative_motion[w * np + p]),
+                   half = std::abs(c.relative_motion[(w - 1) * np + p]);
+      const std::string what = h.point_name[p] + " heading " + std::to_string(c.condition.heading_deg) +
+                               " Fn " + std::to_string(c.condition.froude_number);
       EXPECT_LT(rel, k_lpp * k_lpp) << what;
       EXPECT_GT(half / rel, kMinimumFallOnDoubling) << what;
     }
@@ -222,7 +229,8 @@ TEST_F(StoredPointOutputs, StoredAddedResistanceIsTheGerritsmaBeukelmanFunctionO
     std::vector<std::string> warnings;
     std::vector<engine::WavelengthState> states = engine::assemble_wavelengths(
         hull.model, hull.table, c.condition, r.spec().wavelength_ratios,
-        {config->solve_options.low_encounter_frequency, config->solve_options.minimum_encounter_frequency}, warnings);
+        {config->solve_options.low_encounter_frequency, config->solve_options.minimum_encounter_frequency},
+        warnings);
     ASSERT_EQ(c.added_resistance.size(), states.size());
     for (std::size_t w = 0; w < states.size(); ++w) {
       if (states[w].computed) engine::solve_vertical(states[w]);
@@ -268,23 +276,27 @@ Criteria point_criteria(bool own_points) {
   const std::string suffix = own_points ? "_file" : "";
   std::string text = "schema = \"seasweep-criteria-1\"\nname = \"points\"\n";
   if (own_points) {
-    text += "[[points]]\nname = \"bridge_file\"\nx_from_fp_m = 0.9\ny_m = 0.1\nz_m = 0.3\n"
-            "[[points]]\nname = \"bow keel_file\"\nx_from_fp_m = 0.15\ny_m = 0.0\nz_m = -0.18\n"
-            "[[points]]\nname = \"deck edge_file\"\nx_from_fp_m = 0.3\ny_m = 0.14\nz_m = 0.1\n";
+    text +=
+        "[[points]]\nname = \"bridge_file\"\nx_from_fp_m = 0.9\ny_m = 0.1\nz_m = 0.3\n"
+        "[[points]]\nname = \"bow keel_file\"\nx_from_fp_m = 0.15\ny_m = 0.0\nz_m = -0.18\n"
+        "[[points]]\nname = \"deck edge_file\"\nx_from_fp_m = 0.3\ny_m = 0.14\nz_m = 0.1\n";
   }
-  for (const auto& [quantity, point] : std::vector<std::pair<std::string, std::string>>{
-           {"rms_vertical_acceleration_g", "bridge"}, {"rms_lateral_acceleration_g", "bridge"},
-           {"rms_vertical_acceleration_g", "bow keel"}, {"slamming_probability", "bow keel"},
-           {"deck_wetness_probability", "deck edge"}}) {
-    text += "[[criteria]]\nquantity = \"" + quantity + "\"\n" + (own_points ? "point" : "stored_point") + " = \"" + point +
-            suffix + "\"\nlimit = 0.5\n";
+  for (const auto& [quantity, point] :
+       std::vector<std::pair<std::string, std::string>>{{"rms_vertical_acceleration_g", "bridge"},
+                                                        {"rms_lateral_acceleration_g", "bridge"},
+                                                        {"rms_vertical_acceleration_g", "bow keel"},
+                                                        {"slamming_probability", "bow keel"},
+                                                        {"deck_wetness_probability", "deck edge"}}) {
+    text += "[[criteria]]\nquantity = \"" + quantity + "\"\n" + (own_points ? "point" : "stored_point") +
+            " = \"" + point + suffix + "\"\nlimit = 0.5\n";
   }
   return parse_criteria(text, "points-criteria.toml");
 }
 
 TEST_F(StoredPointOutputs, OperabilityReadsAStoredPointAsTheSamePointGivenInTheCriteriaFile) {
   const StoreReader r(*store);
-  for (double spreading : {0.0, 2.0}) {  // spreading: the port images of 135 deg, where the deck edge is mirrored
+  for (double spreading :
+       {0.0, 2.0}) {  // spreading: the port images of 135 deg, where the deck edge is mirrored
     OperabilityRequest request;
     request.seas = {{engine::SpectrumKind::jonswap, 0.05, 1.4, 3.3}};
     request.weights = {1.0};
@@ -311,9 +323,10 @@ TEST_F(StoredPointOutputs, OperabilityRefusesAnUnknownPointOrAStoredPointWithout
   request.seas = {{engine::SpectrumKind::jonswap, 0.05, 1.4, 3.3}};
   request.weights = {1.0};
   auto error_of = [&](const std::string& quantity, const std::string& point) {
-    const Criteria c = parse_criteria("schema = \"seasweep-criteria-1\"\nname = \"x\"\n[[criteria]]\nquantity = \"" + quantity +
-                                          "\"\nstored_point = \"" + point + "\"\nlimit = 0.5\n",
-                                      "x.toml");
+    const Criteria c =
+        parse_criteria("schema = \"seasweep-criteria-1\"\nname = \"x\"\n[[criteria]]\nquantity = \"" +
+                           quantity + "\"\nstored_point = \"" + point + "\"\nlimit = 0.5\n",
+                       "x.toml");
     try {
       evaluate_operability(r, *store, c, request);
     } catch (const ConfigError& e) {
@@ -322,12 +335,14 @@ TEST_F(StoredPointOutputs, OperabilityRefusesAnUnknownPointOrAStoredPointWithout
     return std::string();
   };
   const std::string unknown = error_of("rms_vertical_acceleration_g", "mast");
-  EXPECT_NE(unknown.find("x.toml: criterion rms_vertical_acceleration_g@mast: stored_point \"mast\" is not a point stored for "
+  EXPECT_NE(unknown.find("x.toml: criterion rms_vertical_acceleration_g@mast: stored_point \"mast\" is not a "
+                         "point stored for "
                          "hull 'wigley-1-41' (stored: bridge, bow keel, deck edge)"),
             std::string::npos)
       << unknown;
   const std::string role = error_of("slamming_probability", "bridge");
-  EXPECT_NE(role.find("needs the stored point's relative role, but hull 'wigley-1-41' stores \"bridge\" with roles \"motion\""),
+  EXPECT_NE(role.find("needs the stored point's relative role, but hull 'wigley-1-41' stores \"bridge\" with "
+                      "roles \"motion\""),
             std::string::npos)
       << role;
   const std::string motion = error_of("rms_vertical_acceleration_g", "deck edge");

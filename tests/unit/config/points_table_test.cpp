@@ -61,7 +61,9 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
-bool says(const std::string& message, const std::string& part) { return message.find(part) != std::string::npos; }
+bool says(const std::string& message, const std::string& part) {
+  return message.find(part) != std::string::npos;
+}
 
 // The second point of kTwoPoints with `key = value` in place of its line for that key.
 std::string second_point_with(const std::string& key, const std::string& value) {
@@ -88,7 +90,9 @@ TEST(PointsTable, AHullFileWithPointsSurvivesAWriteReadRoundTrip) {
 
 TEST(PointsTable, ARepeatedNameIsRefusedWithTheLineOfTheRepeat) {
   const std::string e = error_of(second_point_with("name", "\"bridge\""));
-  EXPECT_TRUE(says(e, "bad.toml:31:8: points[1].name: repeats \"bridge\" of points[0]; expected a name unique")) << e;
+  EXPECT_TRUE(
+      says(e, "bad.toml:31:8: points[1].name: repeats \"bridge\" of points[0]; expected a name unique"))
+      << e;
 }
 
 TEST(PointsTable, AMissingCoordinateNamesTheFieldAndItsPoint) {
@@ -99,32 +103,41 @@ TEST(PointsTable, AMissingCoordinateNamesTheFieldAndItsPoint) {
 }
 
 TEST(PointsTable, ANonFiniteOrNonNumericCoordinateIsRefused) {
-  EXPECT_TRUE(says(error_of(second_point_with("z_m", "inf")), "bad.toml:34:7: points[1].z_m: found a non-finite value; expected a finite number"))
+  EXPECT_TRUE(says(error_of(second_point_with("z_m", "inf")),
+                   "bad.toml:34:7: points[1].z_m: found a non-finite value; expected a finite number"))
       << error_of(second_point_with("z_m", "inf"));
-  EXPECT_TRUE(says(error_of(second_point_with("x_from_fp_m", "\"bow\"")), "points[1].x_from_fp_m: found a string; expected a number"))
+  EXPECT_TRUE(says(error_of(second_point_with("x_from_fp_m", "\"bow\"")),
+                   "points[1].x_from_fp_m: found a string; expected a number"))
       << error_of(second_point_with("x_from_fp_m", "\"bow\""));
 }
 
 TEST(PointsTable, RolesMustBeANonEmptyListOfMotionAndRelativeEachOnce) {
-  EXPECT_TRUE(says(error_of(second_point_with("roles", "[\"slam\"]")), "points[1].roles: found 'slam'; expected \"motion\" or \"relative\""));
-  EXPECT_TRUE(says(error_of(second_point_with("roles", "[]")), "points[1].roles: is empty; expected [\"motion\"], [\"relative\"]"));
-  EXPECT_TRUE(says(error_of(second_point_with("roles", "[\"motion\", \"motion\"]")), "points[1].roles: repeats 'motion'"));
-  EXPECT_TRUE(says(error_of(second_point_with("roles", "\"motion\"")), "points[1].roles: found a string; expected an array of strings"));
+  EXPECT_TRUE(says(error_of(second_point_with("roles", "[\"slam\"]")),
+                   "points[1].roles: found 'slam'; expected \"motion\" or \"relative\""));
+  EXPECT_TRUE(says(error_of(second_point_with("roles", "[]")),
+                   "points[1].roles: is empty; expected [\"motion\"], [\"relative\"]"));
+  EXPECT_TRUE(says(error_of(second_point_with("roles", "[\"motion\", \"motion\"]")),
+                   "points[1].roles: repeats 'motion'"));
+  EXPECT_TRUE(says(error_of(second_point_with("roles", "\"motion\"")),
+                   "points[1].roles: found a string; expected an array of strings"));
   std::string no_roles = second_point_with("roles", "[\"motion\"]");
   no_roles.erase(no_roles.find("roles = [\"motion\"]", no_roles.find("bow_keel")));
   EXPECT_TRUE(says(error_of(no_roles), "points[1].roles: missing")) << error_of(no_roles);
 }
 
 TEST(PointsTable, AnEmptyNameOrAnUnknownKeyIsRefused) {
-  EXPECT_TRUE(says(error_of(second_point_with("name", "\"\"")), "points[1].name: is empty; expected the point's name"));
+  EXPECT_TRUE(says(error_of(second_point_with("name", "\"\"")),
+                   "points[1].name: is empty; expected the point's name"));
   EXPECT_TRUE(says(error_of(second_point_with("name", "\"a\\tb\"")), "points[1].name: holds"));
   const std::string e = error_of(second_point_with("z_m", "-1.0\nx_m = 3.0"));
   EXPECT_TRUE(says(e, "points[1].x_m: unknown key")) << e;
 }
 
 TEST(PointsTable, ASweepPointReplacesTheHullPointOfTheSameNameInPlaceAndTheOthersFollow) {
-  const std::vector<engine::ShipPointRequest> hull = {{"a", 1.0, 0.0, 0.0, true, false}, {"b", 2.0, 0.0, 0.0, true, false}};
-  const std::vector<engine::ShipPointRequest> sweep = {{"c", 3.0, 0.0, 0.0, false, true}, {"a", 9.0, 1.0, 2.0, true, true}};
+  const std::vector<engine::ShipPointRequest> hull = {{"a", 1.0, 0.0, 0.0, true, false},
+                                                      {"b", 2.0, 0.0, 0.0, true, false}};
+  const std::vector<engine::ShipPointRequest> sweep = {{"c", 3.0, 0.0, 0.0, false, true},
+                                                       {"a", 9.0, 1.0, 2.0, true, true}};
   const std::vector<engine::ShipPointRequest> merged = merge_points(hull, sweep);
   ASSERT_EQ(merged.size(), 3u);
   EXPECT_EQ(merged[0], sweep[1]);
@@ -137,10 +150,12 @@ TEST(PointsTable, ASweepConfigsPointsJoinEveryHullsPointsByName) {
   const std::string hull = dir.file("tiny.toml");
   std::ofstream(hull) << kHull << kTwoPoints;
   const std::string config = dir.file("sweep.toml");
-  std::ofstream(config) << "[sweep]\nhulls = [\"tiny.toml\"]\n\n[conditions]\nheadings_deg = [180.0]\nfroude_numbers = [0.2]\n"
-                           "wave_steepness = [50.0]\nwavelength_ratios = [1.0]\n\n[[points]]\nname = \"bridge\"\nx_from_fp_m = 3.0\n"
-                           "y_m = 0.0\nz_m = 4.0\nroles = [\"motion\", \"relative\"]\n\n[[points]]\nname = \"stern\"\n"
-                           "x_from_fp_m = 10.0\ny_m = 0.0\nz_m = 1.0\nroles = [\"relative\"]\n";
+  std::ofstream(config)
+      << "[sweep]\nhulls = [\"tiny.toml\"]\n\n[conditions]\nheadings_deg = [180.0]\nfroude_numbers = [0.2]\n"
+         "wave_steepness = [50.0]\nwavelength_ratios = [1.0]\n\n[[points]]\nname = \"bridge\"\nx_from_fp_m = "
+         "3.0\n"
+         "y_m = 0.0\nz_m = 4.0\nroles = [\"motion\", \"relative\"]\n\n[[points]]\nname = \"stern\"\n"
+         "x_from_fp_m = 10.0\ny_m = 0.0\nz_m = 1.0\nroles = [\"relative\"]\n";
   const SweepConfig c = read_sweep_config(config);
   const std::vector<engine::ShipModel> ships = sweep_ships(c);
   ASSERT_EQ(ships.size(), 1u);
@@ -153,10 +168,13 @@ TEST(PointsTable, ASweepConfigsPointsJoinEveryHullsPointsByName) {
 TEST(PointsTable, ASweepConfigsPointErrorsNameTheConfigFileAndLine) {
   testing::TempDir dir;
   const std::string config = dir.file("sweep.toml");
-  std::ofstream(config) << "[sweep]\nhulls = [\"" SEASWEEP_SOURCE_DIR "/configs/hulls/wigley-1.toml\"]\n\n[conditions]\n"
-                           "headings_deg = [180.0]\nfroude_numbers = [0.2]\nwave_steepness = [50.0]\nwavelength_ratios = [1.0]\n\n"
-                           "[[points]]\nname = \"p\"\nx_from_fp_m = 1.0\ny_m = 0.0\nz_m = 0.0\nroles = [\"motion\"]\n\n"
-                           "[[points]]\nname = \"p\"\nx_from_fp_m = 1.0\ny_m = 0.0\nroles = [\"motion\"]\n";
+  std::ofstream(config)
+      << "[sweep]\nhulls = [\"" SEASWEEP_SOURCE_DIR
+         "/configs/hulls/wigley-1.toml\"]\n\n[conditions]\n"
+         "headings_deg = [180.0]\nfroude_numbers = [0.2]\nwave_steepness = [50.0]\nwavelength_ratios = "
+         "[1.0]\n\n"
+         "[[points]]\nname = \"p\"\nx_from_fp_m = 1.0\ny_m = 0.0\nz_m = 0.0\nroles = [\"motion\"]\n\n"
+         "[[points]]\nname = \"p\"\nx_from_fp_m = 1.0\ny_m = 0.0\nroles = [\"motion\"]\n";
   std::string e;
   try {
     read_sweep_config(config);
