@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cmath>
 #include <complex>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -63,15 +64,16 @@ z_m = 0.1
 roles = ["relative"]
 )";
 
-std::string write_config(const testing::TempDir& dir) {
-  const std::string path = dir.file("points.toml");
+std::string write_config(const testing::TempDir& dir, const std::string& points = kPoints,
+                         const std::string& name = "points.toml") {
+  const std::string path = dir.file(name);
   std::ofstream(path)
       << "[sweep]\nhulls = [\"" SEASWEEP_SOURCE_DIR
          "/configs/hulls/wigley-1-41.toml\"]\nstore = \"points.h5\"\n\n"
          "[conditions]\nheadings_deg = [180.0, 135.0, 90.0]\nfroude_numbers = [0.0, 0.2]\nwave_steepness = "
          "[50.0]\n"
          "wavelength_ratios = [0.5, 1.0, 1.25, 2.0, 50.0, 100.0]\n\n[numerics]\nfrequency_count = 16\n"
-      << kPoints;
+      << points;
   return path;
 }
 
@@ -347,6 +349,27 @@ TEST_F(StoredPointOutputs, OperabilityRefusesAnUnknownPointOrAStoredPointWithout
       << role;
   const std::string motion = error_of("rms_vertical_acceleration_g", "deck edge");
   EXPECT_NE(motion.find("needs the stored point's motion role"), std::string::npos) << motion;
+}
+
+TEST_F(StoredPointOutputs, AResumeWithMovedPointsIsRefusedEvenWithForce) {
+  std::string moved = kPoints;
+  moved.replace(moved.find("x_from_fp_m = 0.9"), 17, "x_from_fp_m = 1.0");
+  const SweepConfig other = read_sweep_config(write_config(*dir, moved, "moved.toml"));
+  const std::string copy = dir->file("copy.h5");
+  std::filesystem::copy_file(*store, copy);
+  SweepRequest request;
+  request.store = copy;
+  request.resume = true;
+  request.force = true;
+  try {
+    run_sweep_to_store(other, request);
+    ADD_FAILURE() << "the resume with a moved point was accepted";
+  } catch (const StoreError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("hull 'wigley-1-41': the config's [[points]] differ from the store's"),
+        std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
