@@ -207,7 +207,7 @@ engine::ShipModel ship_from_deck(const Ship& d, const std::string& file, const s
   const double gravity = d.grav * u.length;
   try {
     engine::Hull hull(name, lpp, d.beam * u.length, std::move(stations), water_density, gravity);
-    engine::ShipModel model{d.title, std::move(hull), std::move(mass), std::move(r), std::move(c), std::move(o), {}};
+    engine::ShipModel model{d.title, std::move(hull), std::move(mass), std::move(r), std::move(c), std::move(o), {}, {}};
     engine::compute_hydrostatics(model.hull, model.mass);  // validates the buoyancy and the mass data
     return model;
   } catch (const engine::ModelError& e) {
@@ -239,6 +239,10 @@ Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std
   if (!(m.model == engine::ModelOptions{})) {
     fail("model", "switches other than the defaults", "the default [model] switches (a deck has no cards for them; "
                                                       "docs/theory/model-switches.md)");
+  }
+  if (!m.points.empty()) {
+    fail("points", std::to_string(m.points.size()) + " [[points]]",
+         "no [[points]] (a deck has no cards for them; give them in a sweep config's [[points]] instead)");
   }
 
   Ship d;
