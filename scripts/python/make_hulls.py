@@ -3,6 +3,7 @@
 
   wigley-1..4.toml  Journee (1992) Wigley I-IV, from the hull formula (81 stations x 33 offsets)
   wigley-1-41.toml  Wigley I with 41 stations x 17 offsets (the benchmark hull)
+  wigley-1-42-loads.toml  Wigley I with 42 stations x 33 offsets and sectional mass (the job of issue #17)
   box-barge.toml    a 100 m x 20 m x 5 m box with uniform sectional mass (loads-ready)
   series60-cb070.toml  the Series 60 CB 0.70 parent, from the non-dimensional offset table
 
@@ -103,7 +104,29 @@ def wigley_zb(alpha, lpp, beam, draft):
     return -m / wigley_volume(alpha, lpp, beam, draft)
 
 
-def make_wigley(out, model, n_stations, n_offsets, suffix=""):
+def wigley_sectional_mass(alpha, lpp, beam, draft, stations):
+    # Loads need sectional mass; none was published. Ours: each interior strip (halfway to each neighbour)
+    # carries the water it displaces, rho A(x) dx, with A from the hull formula in closed form, so that
+    # weight and buoyancy balance strip by strip; zG = zB, kxx = 0.35 B as for the whole ship, and the
+    # strip's own yaw radius dx / sqrt(12).
+    lines = ['kind = "sectional"']
+    zb = wigley_zb(alpha, lpp, beam, draft)
+    xs = [x for x, _ in stations]
+    for i, x in enumerate(xs):
+        m, dx = 0.0, 0.0
+        if 0 < i < len(xs) - 1:
+            dx = 0.5 * (xs[i + 1] - xs[i - 1])
+            xi = 1.0 - 2.0 * x / lpp
+            # A = 2 int_0^d y dz = B d [(2/3)(1 - xi^2)(1 + 0.2 xi^2) + alpha (1/3 - 1/11)(1 - xi^2)^4]
+            area = beam * draft * ((2 / 3) * (1 - xi**2) * (1 + 0.2 * xi**2) + alpha * (1 / 3 - 1 / 11) * (1 - xi**2) ** 4)
+            m = FRESH_WATER * area * dx
+        lines += ["", "[[mass.sections]]", f"mass_kg = {num(round(m, 6))}", f"x_from_fp_m = {num(x)}",
+                  f"z_m = {num(round(zb, 4))}", f"roll_radius_m = {num(round(0.35 * beam, 4))}",
+                  f"yaw_radius_m = {num(round(dx / math.sqrt(12), 6))}"]
+    return lines
+
+
+def make_wigley(out, model, n_stations, n_offsets, suffix="", sectional=False):
     alpha, lpp, beam, draft = WIGLEY[model]
     volume = wigley_volume(alpha, lpp, beam, draft)
     zb = wigley_zb(alpha, lpp, beam, draft)
@@ -113,12 +136,19 @@ def make_wigley(out, model, n_stations, n_offsets, suffix=""):
     mass = ['kind = "whole-ship"', f"mass_kg = {num(round(FRESH_WATER * volume, 4))}", f"zg_m = {num(round(zb, 4))}",
             f"roll_radius_m = {num(round(0.35 * beam, 4))}", f"pitch_radius_m = {num(WIGLEY_KYY)}",
             f"yaw_radius_m = {num(WIGLEY_KYY)}", "product_xz_kg_m2 = 0.0"]
+    if sectional:
+        mass = wigley_sectional_mass(alpha, lpp, beam, draft, stations)
     conditions = ["headings_deg = [180.0]", "froude_numbers = [0.2, 0.3]", "wave_steepness = [50.0]",
                   "wavelength_ratios = " + arr([round(0.5 + 0.1 * i, 6) for i in range(26)])]
-    options = ["loads = false", "end_terms = false", "transom_section = 0", 'irregular_frequencies = "lid"',
-               'roll_damping = "none"']
+    options = [f"loads = {'true' if sectional else 'false'}", "end_terms = false", "transom_section = 0",
+               'irregular_frequencies = "lid"', 'roll_damping = "none"']
+    if sectional:
+        # The job of issue #17: 30 wavelengths x 7 headings x 3 Froude numbers.
+        conditions = ["headings_deg = [180.0, 150.0, 120.0, 90.0, 60.0, 30.0, 0.0]", "froude_numbers = [0.1, 0.2, 0.3]",
+                      "wave_steepness = [50.0]", "wavelength_ratios = " + arr([round(0.4 + 0.1 * i, 6) for i in range(30)])]
     write_toml(os.path.join(out, f"wigley-{model}{suffix}.toml"), f"wigley-{model}{suffix}",
-               f"Wigley {roman} (Journee 1992), {n_stations} stations x {n_offsets} offsets", lpp, beam, FRESH_WATER,
+               f"Wigley {roman} (Journee 1992), {n_stations} stations x {n_offsets} offsets"
+               + (", sectional mass" if sectional else ""), lpp, beam, FRESH_WATER,
                stations, mass, conditions, options)
 
 
@@ -248,6 +278,8 @@ def main():
         make_wigley(a.out, model, a.wigley_stations, a.wigley_offsets)
     # The benchmark hull of issues #4 and #7: Wigley I with 41 stations.
     make_wigley(a.out, 1, 41, 17, suffix="-41")
+    # The whole job of issue #17 (bench/, `seasweep bench --job`): 42 stations x 33 offsets, with loads.
+    make_wigley(a.out, 1, 42, 33, suffix="-42-loads", sectional=True)
     make_box_barge(a.out)
     make_series60(a.out)
 
