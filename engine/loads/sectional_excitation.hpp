@@ -10,15 +10,8 @@
 
 namespace seasweep::engine {
 
-// Per unit wave amplitude and unit length, at the phase reference x = 0: the value at x is the
-// value times exp(-i k_x x). Roll moments are about O (the waterline point on the centreplane).
-struct SectionalExcitation {
-  std::complex<double> froude_krylov_surge;  // x force of the incident pressure (Gauss's theorem)
-  std::complex<double> froude_krylov_sway, froude_krylov_heave, froude_krylov_roll;
-  std::complex<double> froude_krylov_pitch_surge;  // moment about y of that x force, int z dF_x
-  std::complex<double> diffraction_sway, diffraction_heave, diffraction_roll;  // D_2, D_3, D_4
-};
-
+// SectionalExcitation (engine/strip/exciting_forces.hpp): per unit wave amplitude and unit length
+// at the phase reference x = 0. A WavelengthState holds them already (state.excitation.sections).
 // One entry per strip of the state (its sections' panels from `table`).
 std::vector<SectionalExcitation> sectional_excitation(const SectionTable& table,
                                                       const std::vector<SectionState>& sections,

@@ -38,6 +38,7 @@ struct StripTerms {
   Linear g2, g3, g4;  // G_J = sum_k Pi_JK p_k eta_k (sea-loads.md §3), J = sway, heave, roll
   cd d2, d3, d4;      // D_J at x = 0 (times exp(-i k_x x))
   cd e2, e3, e4;      // f^FK_J + D_J at x = 0
+  WavePhaseIntegrals phase;  // int xi^n exp(-i k_x xi) dxi over the strip, once per wavelength (issue #17)
   Linear restoring3;  // -f^S_3 = rho g B (eta3 - xi eta5)
   cd restoring4;      // -f^S_4 from the buoyancy: rho g (B^3/12 + A z_b) eta4
   cd restoring5;      // buoyancy part of -f^S_5,extra: rho g A z_b eta5
@@ -70,7 +71,7 @@ LoadVector forward_part(const Context& c, std::size_t last, double x0, bool whol
 
   for (std::size_t s = 0; s <= last; ++s) {
     const StripTerms& t = c.strips[s];
-    const WavePhaseIntegrals e = wave_phase_integrals(t.span, c.kx);
+    const WavePhaseIntegrals& e = t.phase;
     const auto phase = [&](const Lever& l) { return l.c0 * e.e0 + l.c1 * e.e1; };  // int l exp(-i k_x xi)
     // STF70 eqs. 65-66, 70-74: vertical shear and bending from the heave force density.
     v(kVerticalShear) += -iw * lever_integral(shear, t.g3, t.span) +
@@ -189,8 +190,11 @@ SectionalLoads sectional_loads(const StripModel& model, const Hull& hull, const 
   const double omega = state.wave.encounter_frequency, rho_g = model.density * model.gravity;
   const cd iw(0.0, omega), speed_term = state.speed / iw;  // W_x / (i omega)
   const Vector6cd& eta = state.eta;
-  const std::vector<SectionalExcitation> excitation =
-      sectional_excitation(table, state.sections, state.wave, model.density, model.gravity);
+  // The forces the equations of motion integrated; a state assembled elsewhere gets them computed.
+  std::vector<SectionalExcitation> computed;
+  if (state.excitation.sections.size() != ns)
+    computed = sectional_excitation(table, state.sections, state.wave, model.density, model.gravity);
+  const std::vector<SectionalExcitation>& excitation = computed.empty() ? state.excitation.sections : computed;
   // Viscous roll damping per strip; a total without a split (SMP's option 2) is spread by length.
   std::vector<double> viscous = state.viscous_roll_damping_per_strip;
   if (viscous.size() != ns) {
@@ -220,6 +224,7 @@ SectionalLoads sectional_loads(const StripModel& model, const Hull& hull, const 
     StripTerms& t = c.strips[s];
     t.span = model.spans[s];
     t.station_x = station.x_from_fp - origin;
+    t.phase = wave_phase_integrals(t.span, c.kx);
     // p5 = -xi - W/(i w), p6 = xi + W/(i w) (strip-theory-stf.md §3).
     t.g3 = {pi33 * (eta(2) - speed_term * eta(4)), -pi33 * eta(4)};
     t.g2 = {pi22 * (eta(1) + speed_term * eta(5)) + pi24 * eta(3), pi22 * eta(5)};

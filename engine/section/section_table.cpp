@@ -62,9 +62,11 @@ SectionState unpack(const Eigen::RowVectorXd& row, double omega, std::size_t pan
     *v = row[k++];
   for (std::complex<double>* v : {&out.wave_sway, &out.wave_heave, &out.wave_roll})
     *v = {row[k], row[k + 1]}, k += 2;
+  // (re, im) pairs are the layout of std::complex<double> ([complex.numbers.general]).
+  const Eigen::Index np = static_cast<Eigen::Index>(panels);
   for (Eigen::VectorXcd* psi : {&out.psi_sway, &out.psi_heave, &out.psi_roll}) {
-    psi->resize(static_cast<Eigen::Index>(panels));
-    for (Eigen::Index i = 0; i < psi->size(); ++i) (*psi)[i] = {row[k], row[k + 1]}, k += 2;
+    *psi = Eigen::Map<const Eigen::VectorXcd>(reinterpret_cast<const std::complex<double>*>(row.data() + k), np);
+    k += 2 * np;
   }
   out.offset_potentials.resize(offsets);
   for (ModePotentials& p : out.offset_potentials) {

@@ -75,8 +75,10 @@ class SectionTable {
     std::size_t offsets = 0;
     std::vector<SectionCell> cells;
     std::vector<bool> interpolated;
-    Eigen::MatrixXd values;  // rows = frequencies, columns = packed real quantities
-    Eigen::MatrixXd slopes;  // d/d(ln omega)
+    // Row-major: at() combines whole frequency rows, so a row is contiguous (issue #17).
+    using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    Rows values;  // rows = frequencies, columns = packed real quantities
+    Rows slopes;  // d/d(ln omega)
     std::vector<LowFrequencyForm> low_frequency;  // one per column
   };
   std::vector<double> omegas_;

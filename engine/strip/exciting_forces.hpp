@@ -45,9 +45,27 @@ struct WaveExcitationInput {
   bool surge_pressure_pitch_moment = false;
 };
 
+// One strip's wave exciting force per unit wave amplitude and unit length, at the phase reference
+// x = 0 (the value at x is the value times exp(-i k_x x)): Froude-Krylov and the STF diffraction
+// quantity D_J (strip-theory-stf.md §4). Roll moments are about O (the waterline point on the
+// centreplane). wave_excitation integrates these along the strips, and the sectional loads take
+// the same values (engine/loads/sectional_excitation.hpp), so that they integrate to exactly the
+// forces of the equations of motion.
+struct SectionalExcitation {
+  std::complex<double> froude_krylov_surge;  // x force of the incident pressure (Gauss's theorem)
+  std::complex<double> froude_krylov_sway, froude_krylov_heave, froude_krylov_roll;
+  std::complex<double> froude_krylov_pitch_surge;  // moment about y of that x force, int z dF_x
+  std::complex<double> diffraction_sway, diffraction_heave, diffraction_roll;  // D_2, D_3, D_4
+};
+
+// The sectional force of one strip's section (its span is not used).
+SectionalExcitation sectional_wave_force(const StripWaveSection& strip, const IncidentWave& wave, double density,
+                                         double gravity);
+
 struct WaveExcitation {
   Vector6cd froude_krylov = Vector6cd::Zero();  // modes 1..6 at indices 0..5, per unit wave amplitude
   Vector6cd diffraction = Vector6cd::Zero();    // surge diffraction is neglected (index 0 stays 0)
+  std::vector<SectionalExcitation> sections;    // per strip, what the forces integrate
   Vector6cd total() const { return froude_krylov + diffraction; }
 };
 
