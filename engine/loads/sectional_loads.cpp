@@ -54,7 +54,43 @@ struct Context {
   double kx = 0.0;
   double diffraction_speed = 1.0;  // 1: STF's diffraction speed terms, 0: none (ModelOptions::diffraction_speed_terms)
   double volume_term = 0.0;        // 1: C55 has rho g V zB - M g zG (ModelOptions)
+  // Prefix sums over the strips 0..s of strip_share at x0 = 0 and of its x0-derivative.
+  std::vector<LoadVector> sum_constant, sum_slope;
 };
+
+// One strip's share of the integrals of the loads at a cut (sea-loads.md §4, boxed), with the
+// bending levers b5 and b6 and, where `constant` is 1, the terms that hold no lever. The share is
+// linear in the levers' coefficients, and the levers at a cut x0 are {x0, -1} and {-x0, 1}: so the
+// share is share({0, -1}, {0, 1}, 1) + x0 share({1, 0}, {-1, 0}, 0), and the strips' sums are prefix
+// sums, one pass over the strips per wavelength instead of one per cut (issue #17).
+LoadVector strip_share(const Context& c, const StripTerms& t, const Lever& bending5, const Lever& bending6, double constant) {
+  const double inflow = c.state.speed;  // W_x = +V in the program frame (strip-theory-stf.md §1)
+  const cd iw = c.iw;
+  const Lever shear{constant, 0.0};
+  const WavePhaseIntegrals& e = t.phase;
+  const auto phase = [&](const Lever& l) { return l.c0 * e.e0 + l.c1 * e.e1; };  // int l exp(-i k_x xi)
+  LoadVector v = LoadVector::Zero();
+  // STF70 eqs. 65-66, 70-74: vertical shear and bending from the heave force density.
+  v(kVerticalShear) = -iw * lever_integral(shear, t.g3, t.span) + lever_integral(shear, t.restoring3, t.span) -
+                      t.e3 * phase(shear);
+  v(kVerticalBending) =
+      -iw * lever_integral(bending5, t.g3, t.span) + lever_integral(bending5, t.restoring3, t.span) -
+      t.e3 * phase(bending5) +
+      inflow * bending5.c1 *
+          (t.g3.g0 * t.span.moment0() + t.g3.g1 * t.span.moment1() + c.diffraction_speed * t.d3 * e.e0 / iw);
+  // The tilted buoyancy, only where C55 has the volume term (ModelOptions), so that the loads close. STF's V5
+  // has no moments of longitudinal forces (STF70 eq. 68, docs/theory/sea-loads.md §2).
+  v(kVerticalBending) += constant * c.volume_term * t.restoring5 * t.span.length();
+  // STF70 eqs. 67-69: horizontal shear, torsion and horizontal bending.
+  v(kHorizontalShear) = -iw * lever_integral(shear, t.g2, t.span) - t.e2 * phase(shear);
+  v(kTorsion) = -iw * lever_integral(shear, t.g4, t.span) - t.e4 * phase(shear) +
+                constant * (t.restoring4 * t.span.length() + t.viscous4);
+  v(kHorizontalBending) =
+      -iw * lever_integral(bending6, t.g2, t.span) - t.e2 * phase(bending6) +
+      inflow * bending6.c1 *
+          (t.g2.g0 * t.span.moment0() + t.g2.g1 * t.span.moment1() + c.diffraction_speed * t.d2 * e.e0 / iw);
+  return v;
+}
 
 // The loads on the strips [0, last] and the masses forward of x0 (all of them for the whole ship),
 // moments about (x0, 0, 0) (sea-loads.md §4, boxed):
@@ -67,32 +103,7 @@ LoadVector forward_part(const Context& c, std::size_t last, double x0, bool whol
   const double inflow = c.state.speed;  // W_x = +V in the program frame (strip-theory-stf.md §1)
   const cd iw = c.iw;
   const Lever shear{1.0, 0.0}, bending5{x0, -1.0}, bending6{-x0, 1.0};
-  LoadVector v = LoadVector::Zero();
-
-  for (std::size_t s = 0; s <= last; ++s) {
-    const StripTerms& t = c.strips[s];
-    const WavePhaseIntegrals& e = t.phase;
-    const auto phase = [&](const Lever& l) { return l.c0 * e.e0 + l.c1 * e.e1; };  // int l exp(-i k_x xi)
-    // STF70 eqs. 65-66, 70-74: vertical shear and bending from the heave force density.
-    v(kVerticalShear) += -iw * lever_integral(shear, t.g3, t.span) +
-                         lever_integral(shear, t.restoring3, t.span) - t.e3 * phase(shear);
-    v(kVerticalBending) +=
-        -iw * lever_integral(bending5, t.g3, t.span) + lever_integral(bending5, t.restoring3, t.span) -
-        t.e3 * phase(bending5) +
-        inflow * bending5.c1 *
-            (t.g3.g0 * t.span.moment0() + t.g3.g1 * t.span.moment1() + c.diffraction_speed * t.d3 * e.e0 / iw);
-    // The tilted buoyancy, only where C55 has the volume term (ModelOptions), so that the loads close. STF's V5
-    // has no moments of longitudinal forces (STF70 eq. 68, docs/theory/sea-loads.md §2).
-    v(kVerticalBending) += c.volume_term * t.restoring5 * t.span.length();
-    // STF70 eqs. 67-69: horizontal shear, torsion and horizontal bending.
-    v(kHorizontalShear) += -iw * lever_integral(shear, t.g2, t.span) - t.e2 * phase(shear);
-    v(kTorsion) += -iw * lever_integral(shear, t.g4, t.span) - t.e4 * phase(shear) +
-                   t.restoring4 * t.span.length() + t.viscous4;
-    v(kHorizontalBending) +=
-        -iw * lever_integral(bending6, t.g2, t.span) - t.e2 * phase(bending6) +
-        inflow * bending6.c1 *
-            (t.g2.g0 * t.span.moment0() + t.g2.g1 * t.span.moment1() + c.diffraction_speed * t.d2 * e.e0 / iw);
-  }
+  LoadVector v = c.sum_constant[last] + x0 * c.sum_slope[last];
 
   // Q_J = G_J + D_J / (i omega) of strip s evaluated at x (docs/theory/sea-loads.md §2).
   struct Momentum {
@@ -212,7 +223,9 @@ SectionalLoads sectional_loads(const StripModel& model, const Hull& hull, const 
             iw,
             state.wave.kx,
             model.options.diffraction_speed_terms == DiffractionSpeedTerms::stf ? 1.0 : 0.0,
-            model.options.pitch_restoring_volume_term ? 1.0 : 0.0};
+            model.options.pitch_restoring_volume_term ? 1.0 : 0.0,
+            {},
+            {}};
   for (std::size_t s = 0; s < ns; ++s) {
     const SectionCoefficients& k = state.sections[s].coefficients;
     const Station& station = hull.stations()[hull.strips()[s].station];
@@ -240,6 +253,13 @@ SectionalLoads sectional_loads(const StripModel& model, const Hull& hull, const 
     t.viscous4 = iw * viscous[s] * eta(3);
   }
 
+  LoadVector constant = LoadVector::Zero(), slope = LoadVector::Zero();
+  for (std::size_t s = 0; s < ns; ++s) {
+    constant += strip_share(c, c.strips[s], {0.0, -1.0}, {0.0, 1.0}, 1.0);
+    slope += strip_share(c, c.strips[s], {1.0, 0.0}, {-1.0, 0.0}, 0.0);
+    c.sum_constant.push_back(constant);
+    c.sum_slope.push_back(slope);
+  }
   for (std::size_t i = 0; i < out.cut_x.size(); ++i)
     out.cuts.push_back(forward_part(c, i, out.cut_x[i], false));
   out.aft_end = forward_part(c, ns - 1, model.spans.back().x_end, true);
