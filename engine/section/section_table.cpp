@@ -155,11 +155,13 @@ SectionCoefficients SectionTable::coefficients(std::size_t section, double omega
   return at(section, omega).coefficients;
 }
 
-// One CloseFitSection per section, built on first use.
+// One CloseFitSection per section, built on first use and freed once every frequency of the section
+// is solved (it is a third of a hull's table memory, issue #17); a cell solved again rebuilds it.
 struct SectionTableBuilder::Solvers {
-  explicit Solvers(std::size_t sections) : once(sections), solver(sections) {}
-  std::vector<std::once_flag> once;
-  std::vector<std::unique_ptr<const CloseFitSection>> solver;
+  explicit Solvers(std::size_t sections) : lock(sections), solver(sections), solved(sections, 0) {}
+  std::vector<std::mutex> lock;
+  std::vector<std::shared_ptr<const CloseFitSection>> solver;
+  std::vector<std::size_t> solved;  // cells solved with the current solver
 };
 
 SectionTableBuilder::SectionTableBuilder(SectionTableInput input) : input_(std::move(input)) {
@@ -200,11 +202,22 @@ SectionCell SectionTableBuilder::solve_cell(std::size_t section, std::size_t fre
     for (const Point2& p : contour) cell.offset_potentials.push_back(cell.solution.potential_at(p));
     return cell;
   }
-  std::call_once(solvers_->once[section], [&] {
-    solvers_->solver[section] = std::make_unique<const CloseFitSection>(
-        contour, input_.kinds[section], input_.density, input_.gravity, solve_options_, contour);
-  });
-  cell.solution = solvers_->solver[section]->solve(input_.omegas.at(frequency), &cell.offset_potentials);
+  const double omega = input_.omegas.at(frequency);
+  std::shared_ptr<const CloseFitSection> solver;
+  {
+    const std::lock_guard<std::mutex> hold(solvers_->lock[section]);
+    if (!solvers_->solver[section]) {
+      solvers_->solver[section] = std::make_shared<const CloseFitSection>(
+          contour, input_.kinds[section], input_.density, input_.gravity, solve_options_, contour);
+      solvers_->solved[section] = 0;
+    }
+    solver = solvers_->solver[section];
+  }
+  cell.solution = solver->solve(omega, &cell.offset_potentials);
+  {
+    const std::lock_guard<std::mutex> hold(solvers_->lock[section]);
+    if (++solvers_->solved[section] >= frequency_count()) solvers_->solver[section].reset();
+  }
   return cell;
 }
 
@@ -280,6 +293,16 @@ SectionTable SectionTableBuilder::assemble(std::vector<SectionCell> cells) const
       for (std::size_t f = 0; f < nf; ++f) y[f] = section.values(static_cast<Eigen::Index>(f), c);
       const std::vector<double> d = parabolic_slopes(table.log_omegas_, y);
       for (std::size_t f = 0; f < nf; ++f) section.slopes(static_cast<Eigen::Index>(f), c) = d[f];
+    }
+    // The kept cells drop what the table holds once (panels) or packed (potentials), and the source
+    // strengths nothing reads: two thirds of a hull's table memory (issue #17).
+    for (SectionCell& cell : section.cells) {
+      SectionSolution& solution = cell.solution;
+      std::vector<Panel>().swap(solution.panels);
+      for (Eigen::VectorXcd* v : {&solution.psi_sway, &solution.psi_heave, &solution.psi_roll, &solution.sigma_sway,
+                                  &solution.sigma_heave, &solution.sigma_roll})
+        v->resize(0);
+      std::vector<ModePotentials>().swap(cell.offset_potentials);
     }
     table.sections_.push_back(std::move(section));
   }

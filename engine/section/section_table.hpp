@@ -54,6 +54,8 @@ class SectionTable {
   std::size_t section_count() const { return sections_.size(); }
   const std::vector<double>& omegas() const { return omegas_; }
   const std::vector<Panel>& panels(std::size_t section) const { return sections_.at(section).panels; }
+  // A solved cell without its panels, potentials and source strengths (panels() and at() give the
+  // first two): coefficients, wave amplitudes, lid, condition numbers.
   const SectionCell& cell(std::size_t section, std::size_t frequency) const;
   // True where the interpolate remedy replaced the solve by interpolation across an irregular band.
   bool interpolated(std::size_t section, std::size_t frequency) const;

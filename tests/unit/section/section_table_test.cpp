@@ -36,14 +36,37 @@ TEST(SectionTableBuilder, AssemblesIndependentlySolvedCellsIntoTheSameTableAsThe
 
 TEST(SectionTable, ReturnsTheSolvedCellsAtTheGridFrequencies) {
   const SectionTable table = build_section_table(small_input());
+  const SectionTableBuilder builder(small_input());
   for (std::size_t f = 0; f < 4; ++f) {
-    const SectionCell& cell = table.cell(1, f);
+    const SectionCell cell = builder.solve_cell(1, f);  // the table keeps no potentials in its cells
     const SectionState state = table.at(1, table.omegas()[f]);
+    EXPECT_EQ(table.cell(1, f).solution.coefficients.b22, cell.solution.coefficients.b22);
     EXPECT_NEAR(state.coefficients.b22, cell.solution.coefficients.b22,
                 1e-12 * std::abs(cell.solution.coefficients.b22));
     EXPECT_LT((state.psi_heave - cell.solution.psi_heave).norm(), 1e-12 * cell.solution.psi_heave.norm());
     EXPECT_LT(std::abs(state.offset_potentials[1].sway - cell.offset_potentials[1].sway), 1e-12);
   }
+}
+
+TEST(SectionTable, KeepsNoPanelsPotentialsOrSourceStrengthsInItsCells) {
+  const SectionTable table = build_section_table(small_input());
+  for (std::size_t f = 0; f < 4; ++f) {
+    const SectionCell& cell = table.cell(1, f);
+    EXPECT_TRUE(cell.solution.panels.empty());
+    EXPECT_EQ(cell.solution.psi_heave.size() + cell.solution.sigma_heave.size(), 0);
+    EXPECT_TRUE(cell.offset_potentials.empty());
+  }
+  EXPECT_FALSE(table.panels(1).empty());
+}
+
+TEST(SectionTableBuilder, SolvesACellAgainAfterItsSectionsSolverWasFreed) {
+  const SectionTableBuilder builder(small_input());
+  std::vector<SectionCell> first;
+  for (std::size_t f = 0; f < builder.frequency_count(); ++f) first.push_back(builder.solve_cell(0, f));
+  // Every frequency of section 0 is solved: its solver is freed, and a new one gives the same cell.
+  const SectionCell again = builder.solve_cell(0, 2);
+  EXPECT_EQ(again.solution.coefficients.a33, first[2].solution.coefficients.a33);
+  EXPECT_EQ(again.solution.psi_roll, first[2].solution.psi_roll);
 }
 
 TEST(SectionTable, UsesOneLidPerSectionPlacedForTheHighestGridFrequency) {
