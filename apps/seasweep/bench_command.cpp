@@ -250,8 +250,10 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--repeats", o->repeats, "Runs of each benchmark; the median is printed")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--dir", o->folder, "Where the benchmark stores go (removed afterwards)")->capture_default_str();
   cmd->footer(
-      "Examples:\n  seasweep bench configs/sweeps/90-benchmark.toml --threads 2\n"
-      "  seasweep bench configs/sweeps/90-benchmark.toml --job configs/decks/wigley-1-42-loads.dck");
+      "Examples:\n  seasweep bench configs/sweeps/90-benchmark.toml --kind condition --repeats 1\n"
+      "  seasweep bench configs/sweeps/91-job.toml --kind job --job configs/decks/wigley-1-42-loads.dck --repeats 1\n"
+      "Every figure of docs/validation.md (a few minutes):\n"
+      "  # seasweep bench configs/sweeps/91-job.toml --job configs/decks/wigley-1-42-loads.dck --threads 2");
   cmd->callback([o] {
     const io::SweepConfig config = io::read_sweep_config(o->config);
     Figures f;

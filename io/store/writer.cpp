@@ -284,7 +284,11 @@ void StoreWriter::add_hull_table(std::size_t hull_index, const HullTable& table)
   m.record_resume();
   detail::create_hull_table(m.store, hull_index, table);
   m.store.flush();
-  m.store.mutable_spec().hulls[hull_index].tables.push_back(table);
+  // The spec records that the hull has the table, not its values (they are in the file): a sweep
+  // of many hulls would otherwise hold every hull's table in memory (issue #17).
+  HullTable kept = table;
+  for (NamedArray& a : kept.arrays) std::vector<double>().swap(a.values);
+  m.store.mutable_spec().hulls[hull_index].tables.push_back(std::move(kept));
 }
 
 void StoreWriter::hull_prepared(std::size_t hull_index, const engine::PreparedHull& hull) {

@@ -55,7 +55,8 @@ class StoreWriter final : public engine::ResultSink {
   // engine::ResultSink: commits one condition. Throws StoreError on any failure (done stays 0).
   void write(std::size_t hull_index, const engine::ConditionResult& result) override;
 
-  // Adds a per-hull table (e.g. `sections`) to /hulls/<name>/<table.group>/, then flushes.
+  // Adds a per-hull table (e.g. `sections`) to /hulls/<name>/<table.group>/, then flushes; spec()
+  // then lists the table without its arrays' values.
   void add_hull_table(std::size_t hull_index, const HullTable& table);
   // engine::ResultSink: stores the hull's 2-D section table as the `sections` table, unless the
   // store has it already (a resumed sweep).
