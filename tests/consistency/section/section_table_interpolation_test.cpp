@@ -115,8 +115,9 @@ TEST(SectionTableExtrapolation, MatchesDirectSolvesBelowTheGrid) {
   constexpr double kSlopeBoundMargin = 1.1;
   const double u0 = std::log(input.omegas[0]), u1 = std::log(input.omegas[1]);
   for (std::size_t s = 0; s < 2; ++s) {
-    const SectionSolution& c0 = table.cell(s, 0).solution;
-    const SectionSolution& c1 = table.cell(s, 1).solution;
+    // The two lowest grid cells, as the table gives them (its cells keep no potentials).
+    const SectionState c0 = table.at(s, input.omegas[0]);
+    const SectionState c1 = table.at(s, input.omegas[1]);
     const double beam = 2.0 * input.contours[s].front().y;
     const bool piercing = input.kinds[s] == SectionKind::surface_piercing;
     const double a33_slope_gap =
