@@ -57,6 +57,8 @@ class SectionTable {
   // The options every cell was solved with (the interpolate remedy solved as none, the lid's
   // omega_max filled in): what a later 2-D solve on the same panels must use.
   const CloseFitOptions& solve_options() const { return solve_options_; }
+  // A solved cell without its panels, potentials and source strengths (panels() and at() give the
+  // first two): coefficients, wave amplitudes, lid, condition numbers.
   const SectionCell& cell(std::size_t section, std::size_t frequency) const;
   // True where the interpolate remedy replaced the solve by interpolation across an irregular band.
   bool interpolated(std::size_t section, std::size_t frequency) const;
@@ -78,8 +80,10 @@ class SectionTable {
     std::size_t offsets = 0;
     std::vector<SectionCell> cells;
     std::vector<bool> interpolated;
-    Eigen::MatrixXd values;  // rows = frequencies, columns = packed real quantities
-    Eigen::MatrixXd slopes;  // d/d(ln omega)
+    // Row-major: at() combines whole frequency rows, so a row is contiguous (issue #17).
+    using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    Rows values;  // rows = frequencies, columns = packed real quantities
+    Rows slopes;  // d/d(ln omega)
     std::vector<LowFrequencyForm> low_frequency;  // one per column
   };
   std::vector<double> omegas_;

@@ -87,8 +87,8 @@ struct ConditionResult {
   std::vector<std::complex<double>> point_motion;
   std::vector<std::complex<double>> relative_motion;
   std::size_t n_points = 0;
-  // added_resistance[w]: R_aw / (rho g zeta_a^2 B^2 / Lpp), Gerritsma-Beukelman (docs/theory/
-  // added-resistance.md); NaN in following to quartering seas, outside the method's range.
+  // added_resistance[w]: R_aw / (rho g zeta_a^2 B^2 / Lpp), Gerritsma-Beukelman (docs/theory/added-resistance.md);
+  // NaN in following to quartering seas, outside the method's range.
   std::vector<double> added_resistance;
 
   // Optional (SolveOptions::coefficients): the equations of motion per wavelength in SI units,

@@ -79,7 +79,7 @@ CriterionPoint resolve_point(const Criteria& criteria, const Criterion& k, const
 // image of the heading, whose response at (x, y) is the stored one at (x, -y) by symmetry.
 // A stored point is read from point_motion or relative_motion, except for a mirrored heading at a
 // point off the centreplane, whose image (x, -y) is not stored: there the kinematics of
-// point-motion.md are evaluated from the stored motions, which is what point_motion holds, with
+// docs/theory/point-motion.md are evaluated from the stored motions, which is what point_motion holds, with
 // the incident wave that relative_motion holds (its relative_motion_wave attribute).
 std::vector<double> transfer_squared(const StoredCondition& sc, const Criterion& k, const CriterionPoint& point,
                                      bool mirrored, double gravity) {

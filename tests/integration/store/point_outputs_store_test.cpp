@@ -11,6 +11,7 @@
 #include <complex>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,7 @@ using Vector3cd = Eigen::Matrix<cd, 3, 1>;
 // The closed form and the store both multiply a few doubles: agreement to round-off.
 constexpr double kRoundOff = 1e-12;
 // Long waves: the ship follows the wave, the terms k x of the wave and of heave, pitch and roll
-// cancel, and the relative motion is O(k T) + O((k Lpp)^2) (point-motion.md §4): below (k Lpp)^2 at
+// cancel, and the relative motion is O(k T) + O((k Lpp)^2) (docs/theory/point-motion.md §4): below (k Lpp)^2 at
 // lambda/Lpp = 100, and smaller there than at lambda/Lpp = 50. (It falls by 2.3-2.7 in head and bow
 // seas, and in beam seas by 2.7-3.4 at Fn 0 but 1.4-1.6 at Fn 0.2, where it is 5e-5 of the wave.)
 constexpr double kLongWaveRatio = 100.0;
@@ -176,7 +177,7 @@ TEST_F(StoredPointOutputs, StoredRelativeMotionIsTheIncidentWaveMinusTheStoredVe
   const std::size_t nw = r.spec().wavelength_ratios.size(), np = h.point_name.size();
   for (std::size_t id = 0; id < r.grid().size(); ++id) {
     const StoredCondition c = r.condition(id);
-    const double mu = c.condition.heading_deg * M_PI / 180.0;
+    const double mu = c.condition.heading_deg * std::numbers::pi / 180.0;
     for (std::size_t w = 0; w < nw; ++w) {
       const cd* m = &c.motion[w * 6];
       const double k = c.wavenumber[w];
