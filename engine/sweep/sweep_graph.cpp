@@ -118,7 +118,7 @@ SweepSummary run_sweep(const SweepPlan& plan, ResultSink& sink, const SweepContr
         const SectionTableBuilder builder = section_table_builder(ship, plan.section_options);
         if (w.hull < plan.section_cells.size() && plan.section_cells[w.hull]) {
           out.prepared = std::make_shared<const PreparedHull>(
-              make_prepared_hull(ship, builder.assemble(*plan.section_cells[w.hull]), plan.section_options));
+              make_prepared_hull(ship, builder.assemble(*plan.section_cells[w.hull])));
           section_time.add(seconds_since(t0));
           return out;
         }

@@ -157,7 +157,7 @@ std::vector<CouplingPair> zero_speed_coupling(int stations, int offsets, const s
   ShipModel ship{"asymmetric", hull, mass, {}, {{180.0}, {0.0}, {50.0}, ratios}, {}, {}};
   const std::vector<double> grid = test::focused_frequency_grid(hull, {180.0}, {0.0}, ratios, 12);
   const PreparedHull p = make_prepared_hull(
-      ship, build_section_table(section_table_input(hull, grid, IrregularFrequencyTreatment::lid, {})));
+      ship, build_section_table(section_table_input(hull, grid, IrregularFrequencyMode::lid, {})));
   const StripModel& m = p.model;
   const double origin = m.hydrostatics.origin_from_fp;
   std::vector<std::string> warnings;
@@ -246,7 +246,7 @@ TEST(SurgeCoupling, DiffractionForceAgreesWithTheExactTwoDimensionalSolutionInLo
         const Station& st = hull.stations()[hull.strips()[k].station];
         std::vector<Point2> at = st.offsets;
         for (const Point2& q : st.offsets) at.push_back({-q.y, q.z});
-        const std::vector<cd> phi = diffraction_potential(st.offsets, st.kind, wave, m.density, m.gravity, h.prepared.close_fit, at);
+        const std::vector<cd> phi = diffraction_potential(st.offsets, st.kind, wave, m.density, m.gravity, h.prepared.table.solve_options(), at);
         for (std::size_t i = 0; i < st.offsets.size(); ++i) even[k].push_back(0.5 * (phi[i] + phi[st.offsets.size() + i]));
       }
       cd exact = 0.0;
@@ -317,7 +317,7 @@ TEST(SurgeSwitch, ChangesSurgeOnlyAndKeepsTheOldSurgeRowWhenUncoupled) {
   const WholeShipMass mass{1025.0 * b.volume, 0.35 * w.beam, 0.25 * w.lpp, 0.25 * w.lpp, 0.0, 0.0, std::nullopt};
   const std::vector<double> ratios{0.75, 1.0, 1.25, 1.5, 2.0};
   const std::vector<double> grid = test::focused_frequency_grid(hull, {180.0}, {0.2}, ratios, 20);
-  const SectionTable table = build_section_table(section_table_input(hull, grid, IrregularFrequencyTreatment::lid, {}));
+  const SectionTable table = build_section_table(section_table_input(hull, grid, IrregularFrequencyMode::lid, {}));
   ModelOptions old_surge;
   old_surge.surge = SurgeModel::soding_uncoupled;
   const ShipModel coupled{"wigley", hull, mass, {}, {{180.0}, {0.2}, {50.0}, ratios}, {}, {}};
