@@ -154,7 +154,7 @@ std::vector<CouplingPair> zero_speed_coupling(int stations, int offsets, const s
   const Hull hull = formula_hull("asymmetric", w.lpp, w.beam, w.draft, stations, offsets, asymmetric_half_breadth);
   const Buoyancy b = compute_buoyancy(hull);
   WholeShipMass mass{1025.0 * b.volume, 0.35 * w.beam, 0.25 * w.lpp, 0.25 * w.lpp, 0.0, b.zb, std::nullopt};
-  ShipModel ship{"asymmetric", hull, mass, {}, {{180.0}, {0.0}, {50.0}, ratios}, {}, {}};
+  ShipModel ship{"asymmetric", hull, mass, {}, {{180.0}, {0.0}, {50.0}, ratios}, {}, {}, {}};
   const std::vector<double> grid = test::focused_frequency_grid(hull, {180.0}, {0.0}, ratios, 12);
   const PreparedHull p = make_prepared_hull(
       ship, build_section_table(section_table_input(hull, grid, IrregularFrequencyMode::lid, {})));
@@ -320,7 +320,7 @@ TEST(SurgeSwitch, ChangesSurgeOnlyAndKeepsTheOldSurgeRowWhenUncoupled) {
   const SectionTable table = build_section_table(section_table_input(hull, grid, IrregularFrequencyMode::lid, {}));
   ModelOptions old_surge;
   old_surge.surge = SurgeModel::soding_uncoupled;
-  const ShipModel coupled{"wigley", hull, mass, {}, {{180.0}, {0.2}, {50.0}, ratios}, {}, {}};
+  const ShipModel coupled{"wigley", hull, mass, {}, {{180.0}, {0.2}, {50.0}, ratios}, {}, {}, {}};
   ShipModel uncoupled = coupled;
   uncoupled.model = old_surge;
   const PreparedHull pc = make_prepared_hull(coupled, table), pu = make_prepared_hull(uncoupled, table);

@@ -27,7 +27,7 @@ engine::ShipModel wigley_ship() {
   engine::AnalysisOptions options;
   options.frequency_grid.count = 8;  // a coarse grid keeps the test fast; accuracy is not under test here
   return engine::ShipModel{"w", hull, engine::WholeShipMass{1025.0 * b.volume, 0.105, 0.75, 0.75, 0.0, b.zb, std::nullopt},
-                           {}, {}, options, {}};
+                           {}, {}, options, {}, {}};
 }
 
 class Collect : public engine::ResultSink {
