@@ -903,7 +903,7 @@ void OpenStore::open_variables() {
     var.descriptor = &v;
     const std::size_t n = v.placement == Placement::root ? 1 : spec_.hulls.size();
     for (std::size_t h = 0; h < n; ++h) {
-      if (!stored_for_hull(spec_, v, h)) {  // an empty slot: present(h) is false
+      if (!stored_for_hull(spec_, v, h) || !stored_in_version(v, schema_version_)) {  // an empty slot: present(h) is false
         var.datasets.emplace_back();
         var.paths.emplace_back();
         continue;

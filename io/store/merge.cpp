@@ -193,7 +193,8 @@ void copy_all(const std::vector<detail::OpenStore>& stores, const std::vector<st
     const detail::OpenStore& from = stores[owner[id]];
     for (std::size_t vi = 0; vi < vars.size(); ++vi) {
       const VariableDescriptor& v = *vars[vi].descriptor;
-      if (!vars[vi].present(c.hull)) continue;
+      // A shard of the previous schema_version lacks the outputs added since: the merged store keeps their fill.
+      if (!vars[vi].present(c.hull) || !from.variables()[vi].present(c.hull)) continue;
       if (v.scope != Scope::condition) {
         const std::size_t key =
             v.scope == Scope::hull

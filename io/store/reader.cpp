@@ -1,5 +1,6 @@
 #include "io/store/reader.hpp"
 
+#include <limits>
 #include <set>
 
 #include "io/store/history.hpp"
@@ -114,6 +115,10 @@ std::vector<double> StoreReader::values(const std::string& variable, std::size_t
   const engine::ConditionIndex c = impl_->index(condition_id);
   const detail::OpenStore::Variable* v = impl_->find(variable);
   if (v == nullptr) throw StoreError(impl_->store.path(), "/" + variable, "no such per-condition variable");
+  if (!stored_in_version(*v->descriptor, impl_->store.schema_version())) {
+    // An output that a store of this older schema_version never held: no data, as NaN marks it.
+    return std::vector<double>(impl_->store.slab_size(*v, c.hull), std::numeric_limits<double>::quiet_NaN());
+  }
   if (!v->present(c.hull)) {
     throw StoreError(impl_->store.path(), "/" + variable,
                      "hull '" + spec().hulls[c.hull].name + "' stores no '" + variable + "' (it has no [[points]])");

@@ -6,6 +6,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <utility>
 
 namespace seasweep::io {
 namespace {
@@ -357,6 +358,14 @@ std::string stored_name(const VariableDescriptor& v, std::int64_t schema_version
   for (const Rename& r : kRenames)
     if (v.name == r.name && schema_version < r.since) return r.before;
   return v.name;
+}
+
+bool stored_in_version(const VariableDescriptor& v, std::int64_t schema_version) {
+  static constexpr std::pair<const char*, std::int64_t> kIntroduced[] = {
+      {"point_motion", 2}, {"relative_motion", 2}, {"added_resistance", 2}};
+  for (const auto& [name, since] : kIntroduced)
+    if (v.name == name) return schema_version >= since;
+  return true;
 }
 
 std::vector<std::string> hull_group_axes(const StoreSpec& spec) {

@@ -180,6 +180,10 @@ const std::vector<VariableDescriptor>& condition_variables();
 // its own name, or the one it had before a rename ("load" for `sectional_load` in version 1).
 std::string stored_name(const VariableDescriptor& v, std::int64_t schema_version);
 
+// Whether a store of `schema_version` has the variable at all: the point outputs and the added
+// resistance came with version 2, so a version-1 store is read without them.
+bool stored_in_version(const VariableDescriptor& v, std::int64_t schema_version);
+
 // The root axes that each hull group repeats as its own coordinates (schema_version 2), so that
 // `xarray.open_dataset(store, group="hulls/<name>")` can select on them.
 std::vector<std::string> hull_group_axes(const StoreSpec& spec);

@@ -84,6 +84,9 @@ class SchemaVersion1(unittest.TestCase):
             np.testing.assert_array_equal(f["hulls/box-barge/sectional_load"][()], old_load())
             with h5py.File(OLD, "r") as o:
                 np.testing.assert_array_equal(f["motion"][()], o["motion"][()])
+                self.assertNotIn("added_resistance", o)
+            # An output that version 1 never held stays without data (NaN) in the converted store.
+            self.assertTrue(np.isnan(f["added_resistance"][()]).all())
         with xr.open_dataset(new, engine="h5netcdf", group="hulls/box-barge") as g:
             np.testing.assert_array_equal(g["sectional_load"].sel(heading=180).values, old_load()[0])
 

@@ -96,7 +96,7 @@ std::string describe(const Layout& l, std::size_t m) {
 std::vector<Layout> compared_layouts(const StoreSpec& spec) {
   const std::size_t cuts = spec.hulls.front().cut_x.size(), points = spec.hulls.front().pressure_point_x.size();
   return {{"motion", 6, true, Layout::Component::dof},           {"excitation", 6, true, Layout::Component::dof},
-          {"load", cuts * 5, true, Layout::Component::load},     {"pressure", points, true, Layout::Component::single},
+          {"sectional_load", cuts * 5, true, Layout::Component::load},     {"pressure", points, true, Layout::Component::single},
           {"added_mass", 36, false, Layout::Component::matrix}, {"damping", 36, false, Layout::Component::matrix}};
 }
 
