@@ -100,8 +100,10 @@ void table_figures() {
   input.omegas = default_frequency_grid(1.0, 12.0, 40);
   input.density = kRho;
   input.gravity = kG;
-  std::printf("# Wigley I SectionTable: 42 stations x 40 frequencies (%.2f..%.2f rad/s), 33 offsets, defaults, one thread\n",
-              input.omegas.front(), input.omegas.back());
+  std::printf(
+      "# Wigley I SectionTable: 42 stations x 40 frequencies (%.2f..%.2f rad/s), 33 offsets, defaults, one "
+      "thread\n",
+      input.omegas.front(), input.omegas.back());
   std::printf("method,cells,panels_per_half,lid_panels,cpu_seconds,cpu_ms_per_cell\n");
   for (CloseFitMethod method : {CloseFitMethod::fast, CloseFitMethod::reference}) {
     input.options.method = method;

@@ -14,7 +14,7 @@ namespace seasweep::engine {
 
 // Data Card Sets 16-20: the conditions a file asks for (a sweep config may override them).
 struct ConditionMatrix {
-  std::vector<double> headings_deg;       // 180 head seas, 90 beam seas (from starboard), 0 following
+  std::vector<double> headings_deg;  // 180 head seas, 90 beam seas (from starboard), 0 following
   std::vector<double> froude_numbers;
   std::vector<double> wave_steepness;     // lambda/H (INWSTP)
   std::vector<double> wavelength_ratios;  // lambda/Lpp
@@ -32,11 +32,11 @@ struct FrequencyGridRequest {
 };
 
 struct AnalysisOptions {
-  bool loads = false;       // Set 23 ML = 2
-  bool end_terms = false;   // Set 23 IEND = 1: transom end terms at the section `transom_section`
-  int transom_section = 0;  // Set 15 IXAST: 1-based sequence number among the NST-2 sections
-  std::vector<int> pressure_sections;  // Set 29: 1-based section numbers with pressures (empty: none)
-  std::vector<int> printed_cuts;       // Set 30: 1-based cut numbers printed in the classic report
+  bool loads = false;                   // Set 23 ML = 2
+  bool end_terms = false;               // Set 23 IEND = 1: transom end terms at the section `transom_section`
+  int transom_section = 0;              // Set 15 IXAST: 1-based sequence number among the NST-2 sections
+  std::vector<int> pressure_sections;   // Set 29: 1-based section numbers with pressures (empty: none)
+  std::vector<int> printed_cuts;        // Set 30: 1-based cut numbers printed in the classic report
   FrequencyGridRequest frequency_grid;  // Set 21
   IrregularFrequencyMode irregular_frequencies = IrregularFrequencyMode::lid;  // Set 22
   PrintOption print = PrintOption::max;
@@ -61,7 +61,7 @@ struct ShipModel {
   RollDampingInput roll_damping;
   ConditionMatrix conditions;
   AnalysisOptions options;
-  ModelOptions model;  // the model switches ([model] in TOML; decks get the defaults)
+  ModelOptions model;                    // the model switches ([model] in TOML; decks get the defaults)
   std::vector<ShipPointRequest> points;  // names unique; decks have none
   friend bool operator==(const ShipModel&, const ShipModel&) = default;
 };

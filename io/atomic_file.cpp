@@ -16,7 +16,7 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   out_.open(temp_, std::ios::binary | std::ios::trunc);
   if (!out_) {
     throw OutputError(path_ + ": cannot create the file (" + std::strerror(errno) +
-                             "; does the directory exist and is it writable?)");
+                      "; does the directory exist and is it writable?)");
   }
 }
 

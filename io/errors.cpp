@@ -3,7 +3,8 @@
 namespace seasweep::io {
 namespace {
 
-std::string format_input_error(const InputLocation& w, const std::string& found, const std::string& expected) {
+std::string format_input_error(const InputLocation& w, const std::string& found,
+                               const std::string& expected) {
   std::string s = w.file.empty() ? std::string("<input>") : w.file;
   if (w.line > 0) s += ":" + std::to_string(w.line);
   s += ":";

@@ -11,7 +11,8 @@ namespace seasweep::io {
 HullFileFormat hull_file_format(const std::string& path) {
   std::string lower = path;
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-  return lower.size() >= 5 && lower.compare(lower.size() - 5, 5, ".toml") == 0 ? HullFileFormat::toml : HullFileFormat::deck;
+  return lower.size() >= 5 && lower.compare(lower.size() - 5, 5, ".toml") == 0 ? HullFileFormat::toml
+                                                                               : HullFileFormat::deck;
 }
 
 std::vector<LoadedShip> load_hull_file(const std::string& path, std::optional<double> water_density) {

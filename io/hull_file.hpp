@@ -20,6 +20,7 @@ struct LoadedShip {
 // By extension: .toml is a TOML hull, anything else a card deck. `water_density` (kg/m^3)
 // overrides the density of every ship when given (decks carry none: seawater by default).
 HullFileFormat hull_file_format(const std::string& path);
-std::vector<LoadedShip> load_hull_file(const std::string& path, std::optional<double> water_density = std::nullopt);
+std::vector<LoadedShip> load_hull_file(const std::string& path,
+                                       std::optional<double> water_density = std::nullopt);
 
 }  // namespace seasweep::io

@@ -15,7 +15,8 @@ std::optional<std::string> input_file_problem(const std::string& path) {
   if (S_ISSOCK(st.st_mode)) return "is a socket; expected a regular file";
   if (!S_ISREG(st.st_mode)) return "is not a regular file";
   if (static_cast<std::uintmax_t>(st.st_size) > kMaxInputFileBytes) {
-    return "is " + std::to_string(st.st_size) + " bytes; input files are limited to " + std::to_string(kMaxInputFileBytes >> 20) +
+    return "is " + std::to_string(st.st_size) + " bytes; input files are limited to " +
+           std::to_string(kMaxInputFileBytes >> 20) +
            " MiB (kMaxInputFileBytes, docs/user-guide.md \"Limits\")";
   }
   return std::nullopt;

@@ -37,7 +37,8 @@ std::optional<std::string> not_a_plain_stem(std::string_view name) {
   if (name == "." || name == "..") return "'" + std::string(name) + "' names a folder";
   if (auto c = control_character(name)) return "it holds " + *c;
   if (const auto slash = name.find_first_of("/\\"); slash != std::string_view::npos) {
-    return "it holds a path separator '" + std::string(1, name[slash]) + "' at character " + std::to_string(slash + 1);
+    return "it holds a path separator '" + std::string(1, name[slash]) + "' at character " +
+           std::to_string(slash + 1);
   }
   return std::nullopt;
 }

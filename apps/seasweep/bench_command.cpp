@@ -40,7 +40,8 @@ struct Figures {
 void section_benchmark(const io::SweepConfig& config, int repeats, Figures& figures) {
   const std::vector<engine::ShipModel> ships = io::sweep_ships(config);
   std::printf("section benchmark: %s, 1 thread, CPU time\n", ships.front().hull.name().c_str());
-  for (const engine::CloseFitMethod method : {engine::CloseFitMethod::fast, engine::CloseFitMethod::reference}) {
+  for (const engine::CloseFitMethod method :
+       {engine::CloseFitMethod::fast, engine::CloseFitMethod::reference}) {
     const bool fast = method == engine::CloseFitMethod::fast;
     engine::CloseFitOptions options = config.section_options;
     options.method = method;
@@ -60,9 +61,11 @@ void section_benchmark(const io::SweepConfig& config, int repeats, Figures& figu
       lid_panels = table.cell(table.section_count() / 2, frequencies - 1).solution.lid.size();
     }
     const double cpu = median(times), n = static_cast<double>(sections * frequencies);
-    std::printf("  %-9s: %zu sections x %zu frequencies, %zu hull + %zu lid panels (mid-ship): table %.3f s, %.3f ms per cell%s\n",
-                fast ? "fast" : "reference", sections, frequencies, hull_panels, lid_panels, cpu, 1e3 * cpu / n,
-                fast ? " (median)" : "");
+    std::printf(
+        "  %-9s: %zu sections x %zu frequencies, %zu hull + %zu lid panels (mid-ship): table %.3f s, %.3f ms "
+        "per cell%s\n",
+        fast ? "fast" : "reference", sections, frequencies, hull_panels, lid_panels, cpu, 1e3 * cpu / n,
+        fast ? " (median)" : "");
     if (fast) {
       figures.cell_ms = 1e3 * cpu / n;
       figures.table_s = cpu;
@@ -88,8 +91,10 @@ void condition_benchmark(const io::SweepConfig& config, int repeats, Figures& fi
         const engine::Condition c{heading, fn, config.matrix.wave_steepness.front()};
         std::clock_t t = std::clock();
         for (double ratio : config.matrix.wavelength_ratios) {
-          const double k = 2.0 * std::numbers::pi / (ratio * hull.model.lpp), w0 = std::sqrt(hull.model.gravity * k);
-          const double we = std::abs(w0 - k * fn * std::sqrt(hull.model.gravity * hull.model.lpp) * std::cos(heading * std::numbers::pi / 180.0));
+          const double k = 2.0 * std::numbers::pi / (ratio * hull.model.lpp),
+                       w0 = std::sqrt(hull.model.gravity * k);
+          const double we = std::abs(w0 - k * fn * std::sqrt(hull.model.gravity * hull.model.lpp) *
+                                              std::cos(heading * std::numbers::pi / 180.0));
           for (std::size_t s = 0; s < hull.table.section_count(); ++s) {
             const engine::SectionState st = hull.table.at(s, std::max(we, 1e-3));
             if (st.omega < 0.0) std::printf(" ");  // keeps the call from being optimised away
@@ -98,8 +103,8 @@ void condition_benchmark(const io::SweepConfig& config, int repeats, Figures& fi
         interpolation += cpu_since(t);
         t = std::clock();
         std::vector<std::string> warnings;
-        std::vector<engine::WavelengthState> states =
-            engine::assemble_wavelengths(hull.model, hull.table, c, config.matrix.wavelength_ratios, {}, warnings);
+        std::vector<engine::WavelengthState> states = engine::assemble_wavelengths(
+            hull.model, hull.table, c, config.matrix.wavelength_ratios, {}, warnings);
         const double assembled = cpu_since(t);
         t = std::clock();
         for (engine::WavelengthState& s : states) {
@@ -127,8 +132,9 @@ void condition_benchmark(const io::SweepConfig& config, int repeats, Figures& fi
     std::size_t n = 0;
     for (double heading : config.matrix.headings_deg) {
       for (double fn : config.matrix.froude_numbers) {
-        const engine::ConditionResult result = engine::solve_condition(
-            hull, {heading, fn, config.matrix.wave_steepness.front()}, config.matrix.wavelength_ratios, options);
+        const engine::ConditionResult result =
+            engine::solve_condition(hull, {heading, fn, config.matrix.wave_steepness.front()},
+                                    config.matrix.wavelength_ratios, options);
         cuts = result.n_cuts;
         ++n;
       }
@@ -136,13 +142,18 @@ void condition_benchmark(const io::SweepConfig& config, int repeats, Figures& fi
     passes.push_back(1e3 * cpu_since(c0) / static_cast<double>(n));
   }
   figures.condition_ms = median(passes);
-  std::printf("condition benchmark: %s, %zu sections, %zu wavelengths, 1 thread\n", ships.front().hull.name().c_str(),
-              hull.table.section_count(), config.matrix.wavelength_ratios.size());
+  std::printf("condition benchmark: %s, %zu sections, %zu wavelengths, 1 thread\n",
+              ships.front().hull.name().c_str(), hull.table.section_count(),
+              config.matrix.wavelength_ratios.size());
   std::printf("  section table: %.2f s (serial)\n", table_seconds);
-  std::printf("  per condition: %.2f ms = interpolation %.2f ms + assembly %.2f ms + solve %.3f ms (%zu conditions timed)\n",
-              (interpolation + assembly + solve) * per, interpolation * per, assembly * per, solve * per, conditions);
+  std::printf(
+      "  per condition: %.2f ms = interpolation %.2f ms + assembly %.2f ms + solve %.3f ms (%zu conditions "
+      "timed)\n",
+      (interpolation + assembly + solve) * per, interpolation * per, assembly * per, solve * per, conditions);
   std::printf("  solve_condition with %s: %.2f ms CPU per condition (median of %d passes)\n",
-              options.loads ? ("loads at " + std::to_string(cuts) + " cuts" + (options.pressures ? " and pressures" : "")).c_str()
+              options.loads ? ("loads at " + std::to_string(cuts) + " cuts" +
+                               (options.pressures ? " and pressures" : ""))
+                                  .c_str()
                             : "motions only",
               figures.condition_ms, repeats);
 }
@@ -150,7 +161,8 @@ void condition_benchmark(const io::SweepConfig& config, int repeats, Figures& fi
 double process_cpu_seconds() {
   rusage u{};
   ::getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 double peak_rss_mib() {
@@ -166,16 +178,20 @@ class NullSink : public engine::ResultSink {
 
 // Conditions per second through the whole engine at 1 and 2 threads (median of `repeats`), with the
 // time split and the store size (issue #7).
-void sweep_benchmark(const io::SweepConfig& config, const std::string& folder, int max_threads, int repeats, Figures& figures) {
-  std::printf("sweep benchmark: %zu hulls x %zu headings x %zu Froude numbers x %zu steepnesses = %zu conditions, %zu wavelengths\n",
-              config.hulls.size(), config.matrix.headings_deg.size(), config.matrix.froude_numbers.size(),
-              config.matrix.wave_steepness.size(),
-              config.hulls.size() * config.matrix.headings_deg.size() * config.matrix.froude_numbers.size() *
-                  config.matrix.wave_steepness.size(),
-              config.matrix.wavelength_ratios.size());
+void sweep_benchmark(const io::SweepConfig& config, const std::string& folder, int max_threads, int repeats,
+                     Figures& figures) {
+  std::printf(
+      "sweep benchmark: %zu hulls x %zu headings x %zu Froude numbers x %zu steepnesses = %zu conditions, "
+      "%zu wavelengths\n",
+      config.hulls.size(), config.matrix.headings_deg.size(), config.matrix.froude_numbers.size(),
+      config.matrix.wave_steepness.size(),
+      config.hulls.size() * config.matrix.headings_deg.size() * config.matrix.froude_numbers.size() *
+          config.matrix.wave_steepness.size(),
+      config.matrix.wavelength_ratios.size());
   double one_thread = 0.0;
   for (int threads = 1; threads <= max_threads; threads *= 2) {
-    const std::string store = (std::filesystem::path(folder) / ("bench-" + std::to_string(threads) + ".h5")).string();
+    const std::string store =
+        (std::filesystem::path(folder) / ("bench-" + std::to_string(threads) + ".h5")).string();
     std::vector<double> rates;
     engine::SweepSummary s;
     double store_mib = 0.0;
@@ -193,9 +209,12 @@ void sweep_benchmark(const io::SweepConfig& config, const std::string& folder, i
     const double rate = median(rates);
     if (threads == 1) one_thread = rate;
     if (threads == 2) figures.speedup = rate / one_thread;
-    std::printf("  %d thread%s: %.2f conditions/s (median; %.2f s wall; section tables %.2f s, conditions %.2f s worker time, writer %.3f s)%s\n",
-                threads, threads == 1 ? " " : "s", rate, s.wall_seconds, s.section_seconds, s.solve_seconds, s.write_seconds,
-                threads > 1 ? (", speed-up " + std::to_string(rate / one_thread).substr(0, 4)).c_str() : "");
+    std::printf(
+        "  %d thread%s: %.2f conditions/s (median; %.2f s wall; section tables %.2f s, conditions %.2f s "
+        "worker time, writer %.3f s)%s\n",
+        threads, threads == 1 ? " " : "s", rate, s.wall_seconds, s.section_seconds, s.solve_seconds,
+        s.write_seconds,
+        threads > 1 ? (", speed-up " + std::to_string(rate / one_thread).substr(0, 4)).c_str() : "");
     std::printf("    store %s: %.2f MiB\n", store.c_str(), store_mib);
   }
 }
@@ -205,7 +224,8 @@ void sweep_benchmark(const io::SweepConfig& config, const std::string& folder, i
 void job_benchmark(const std::string& deck, int threads, int repeats, Figures& figures) {
   const io::SweepConfig config = io::single_file_config(deck, std::nullopt);
   const engine::ConditionMatrix& m = config.matrix;
-  figures.job_conditions = config.hulls.size() * m.headings_deg.size() * m.froude_numbers.size() * m.wave_steepness.size();
+  figures.job_conditions =
+      config.hulls.size() * m.headings_deg.size() * m.froude_numbers.size() * m.wave_steepness.size();
   figures.job_wavelengths = figures.job_conditions * m.wavelength_ratios.size();
   std::vector<double> walls, cpus;
   for (int r = 0; r < repeats; ++r) {
@@ -221,9 +241,10 @@ void job_benchmark(const std::string& deck, int threads, int repeats, Figures& f
   }
   figures.job_wall_s = median(walls);
   figures.job_cpu_s = median(cpus);
-  std::printf("job benchmark: %s, %zu conditions x %zu wavelengths = %zu wavelength-conditions%s, %d threads\n", deck.c_str(),
-              figures.job_conditions, m.wavelength_ratios.size(), figures.job_wavelengths,
-              config.outputs.loads ? " with loads" : "", threads);
+  std::printf(
+      "job benchmark: %s, %zu conditions x %zu wavelengths = %zu wavelength-conditions%s, %d threads\n",
+      deck.c_str(), figures.job_conditions, m.wavelength_ratios.size(), figures.job_wavelengths,
+      config.outputs.loads ? " with loads" : "", threads);
   std::printf("  %.2f s wall, %.2f s CPU (median of %d)\n", figures.job_wall_s, figures.job_cpu_s, repeats);
 }
 
@@ -240,19 +261,26 @@ void add_bench_command(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "bench", "Benchmarks: section table, time per condition, sweep throughput and a whole job (not a test)");
+      "bench",
+      "Benchmarks: section table, time per condition, sweep throughput and a whole job (not a test)");
   cmd->add_option("config", o->config, "Sweep config to benchmark")->required();
   cmd->add_option("--kind", o->kind, "What to time")
       ->check(CLI::IsMember({"all", "section", "condition", "sweep", "job"}))
       ->capture_default_str();
-  cmd->add_option("--job", o->job, "A deck or TOML hull file whose own conditions are the job to time (`seasweep run FILE`)");
-  cmd->add_option("--threads", o->threads, "Largest thread count for the sweep benchmark (1, 2, 4, ...) and the job's threads")
+  cmd->add_option("--job", o->job,
+                  "A deck or TOML hull file whose own conditions are the job to time (`seasweep run FILE`)");
+  cmd->add_option("--threads", o->threads,
+                  "Largest thread count for the sweep benchmark (1, 2, 4, ...) and the job's threads")
       ->capture_default_str();
-  cmd->add_option("--repeats", o->repeats, "Runs of each benchmark; the median is printed")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--dir", o->folder, "Where the benchmark stores go (removed afterwards)")->capture_default_str();
+  cmd->add_option("--repeats", o->repeats, "Runs of each benchmark; the median is printed")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--dir", o->folder, "Where the benchmark stores go (removed afterwards)")
+      ->capture_default_str();
   cmd->footer(
       "Examples:\n  seasweep bench configs/sweeps/90-benchmark.toml --kind condition --repeats 1\n"
-      "  seasweep bench configs/sweeps/91-job.toml --kind job --job configs/decks/wigley-1-42-loads.dck --repeats 1\n"
+      "  seasweep bench configs/sweeps/91-job.toml --kind job --job configs/decks/wigley-1-42-loads.dck "
+      "--repeats 1\n"
       "Every figure of docs/validation.md (a few minutes):\n"
       "  # seasweep bench configs/sweeps/91-job.toml --job configs/decks/wigley-1-42-loads.dck --threads 2");
   cmd->callback([o] {
@@ -264,12 +292,14 @@ void add_bench_command(CLI::App& app) {
     if (all || o->kind == "sweep") sweep_benchmark(config, o->folder, o->threads, o->repeats, f);
     if (!o->job.empty() && (all || o->kind == "job")) job_benchmark(o->job, o->threads, o->repeats, f);
     std::printf("figures (median of %d, CPU unless wall):\n", o->repeats);
-    if (f.cells > 0) std::printf("  section x frequency cell: %.3f ms; section table (%zu cells): %.3f s\n", f.cell_ms, f.cells, f.table_s);
+    if (f.cells > 0)
+      std::printf("  section x frequency cell: %.3f ms; section table (%zu cells): %.3f s\n", f.cell_ms,
+                  f.cells, f.table_s);
     if (f.condition_ms > 0.0) std::printf("  one condition: %.2f ms\n", f.condition_ms);
     if (f.speedup > 0.0) std::printf("  2 threads against 1 (sweep): %.2fx\n", f.speedup);
     if (f.job_conditions > 0)
-      std::printf("  job (%zu wavelength-conditions, %d threads): %.2f s wall, %.2f s CPU\n", f.job_wavelengths, o->threads,
-                  f.job_wall_s, f.job_cpu_s);
+      std::printf("  job (%zu wavelength-conditions, %d threads): %.2f s wall, %.2f s CPU\n",
+                  f.job_wavelengths, o->threads, f.job_wall_s, f.job_cpu_s);
     std::printf("  peak RSS: %.1f MiB\n", peak_rss_mib());
   });
 }

@@ -32,7 +32,8 @@ io::DeckUnits deck_units(const std::string& name) {
 std::string nth_path(const std::string& out, std::size_t i) {
   if (i == 0) return out;
   std::filesystem::path p(out);
-  return (p.parent_path() / (p.stem().string() + "-" + std::to_string(i + 1) + p.extension().string())).string();
+  return (p.parent_path() / (p.stem().string() + "-" + std::to_string(i + 1) + p.extension().string()))
+      .string();
 }
 
 void write_output(const std::string& path, const std::string& text) {
@@ -48,7 +49,8 @@ void write_output(const std::string& path, const std::string& text) {
     f.flush();
     if (!f) {
       std::filesystem::remove(tmp);
-      throw io::ConfigError(path + ": cannot write the file (is the directory writable, and is there space?)");
+      throw io::ConfigError(path +
+                            ": cannot write the file (is the directory writable, and is there space?)");
     }
   }
   std::filesystem::rename(tmp, path);
@@ -59,14 +61,17 @@ void run(const ConvertOptions& o) {
   const auto ships = io::load_hull_file(o.file, o.water_density);
   if (o.to == "toml") {
     if (ships.size() > 1 && o.out.empty()) {
-      throw io::ConfigError(o.file + ": holds " + std::to_string(ships.size()) + " ships; give --out FILE (ship N > 1 goes to FILE-N)");
+      throw io::ConfigError(o.file + ": holds " + std::to_string(ships.size()) +
+                            " ships; give --out FILE (ship N > 1 goes to FILE-N)");
     }
-    for (std::size_t i = 0; i < ships.size(); ++i) write_output(o.out.empty() ? "" : nth_path(o.out, i), io::write_hull_toml(ships[i].model));
+    for (std::size_t i = 0; i < ships.size(); ++i)
+      write_output(o.out.empty() ? "" : nth_path(o.out, i), io::write_hull_toml(ships[i].model));
     return;
   }
   io::Deck deck;
   deck.name1 = "SEASWEEP";
-  for (const io::LoadedShip& s : ships) deck.ships.push_back(io::deck_ship_from_model(s.model, deck_units(o.units), o.file));
+  for (const io::LoadedShip& s : ships)
+    deck.ships.push_back(io::deck_ship_from_model(s.model, deck_units(o.units), o.file));
   write_output(o.out, io::write_deck(deck));
 }
 
@@ -81,7 +86,8 @@ void add_convert_command(CLI::App& app) {
   cmd->add_option("--units", opts->units, "Deck unit system (Data Card Set 4) when writing a deck")
       ->check(CLI::IsMember({"feet-tons", "meters-newton", "meters-kn"}))
       ->capture_default_str();
-  cmd->add_option("--water-density", opts->water_density, "Water density in kg/m^3 (decks carry none: default 1025)");
+  cmd->add_option("--water-density", opts->water_density,
+                  "Water density in kg/m^3 (decks carry none: default 1025)");
   cmd->footer(
       "Examples:\n"
       "  seasweep convert configs/decks/series60-cb070.dck --to toml --out series60.toml\n"

@@ -1,4 +1,5 @@
-// seasweep export STORE --format csv|wamit|rao-table|orcaflex-yaml [--out PATH] [--hull NAME] [--wave-steepness V] [--precision D]
+// seasweep export STORE --format csv|wamit|rao-table|orcaflex-yaml [--out PATH] [--hull NAME]
+// [--wave-steepness V] [--precision D]
 // [--froude-number FN]
 #include <filesystem>
 #include <iostream>
@@ -6,8 +7,8 @@
 #include <optional>
 
 #include "apps/seasweep/commands.hpp"
-#include "io/errors.hpp"
 #include "io/atomic_file.hpp"
+#include "io/errors.hpp"
 #include "io/export/csv_export.hpp"
 #include "io/export/export_support.hpp"
 #include "io/export/orcaflex_yaml_export.hpp"
@@ -112,8 +113,9 @@ void export_orcaflex_yaml(const io::StoreReader& reader, const ExportOptions& o)
   io::AtomicFile f(o.out);
   f.stream() << y.text;
   f.commit();
-  std::cerr << "wrote " << o.out << " (" << y.vessel_types << " vessel type" << (y.vessel_types == 1 ? "" : "s")
-            << ", " << y.tables << " RAO table" << (y.tables == 1 ? "" : "s") << ")\n";
+  std::cerr << "wrote " << o.out << " (" << y.vessel_types << " vessel type"
+            << (y.vessel_types == 1 ? "" : "s") << ", " << y.tables << " RAO table"
+            << (y.tables == 1 ? "" : "s") << ")\n";
 }
 
 void export_wamit(const io::StoreReader& reader, const ExportOptions& o) {

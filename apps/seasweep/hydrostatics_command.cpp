@@ -67,17 +67,19 @@ void run(const HydrostaticsOptions& o) {
     const engine::ShipModel& m = ship.model;
     const engine::Hydrostatics h = engine::compute_hydrostatics(m.hull, m.mass, m.model);
     const engine::FormCoefficients c = engine::compute_form_coefficients(m.hull);
-    for (const std::string& w : h.warnings) std::cerr << o.file << ": warning: " << m.hull.name() << ": " << w << "\n";
+    for (const std::string& w : h.warnings)
+      std::cerr << o.file << ": warning: " << m.hull.name() << ": " << w << "\n";
     for (const std::string& w : io::hull_extent_warnings(m.hull))
       std::cerr << o.file << ": warning: " << m.hull.name() << ": " << w << "\n";
     if (o.json) {
-      Json j = {{"name", m.hull.name()}, {"water_density", m.hull.water_density()}, {"gravity", m.hull.gravity()}};
+      Json j = {
+          {"name", m.hull.name()}, {"water_density", m.hull.water_density()}, {"gravity", m.hull.gravity()}};
       for (const Row& r : rows(h, c)) j[r.key] = r.value;
       all.push_back(std::move(j));
     } else {
       std::printf("%s%s\n", m.hull.name().c_str(), m.title.empty() ? "" : ("  (" + m.title + ")").c_str());
-      std::printf("  Lpp %.6g m, beam %.6g m, water density %.6g kg/m^3, g %.6g m/s^2\n", m.hull.lpp(), m.hull.beam(),
-                  m.hull.water_density(), m.hull.gravity());
+      std::printf("  Lpp %.6g m, beam %.6g m, water density %.6g kg/m^3, g %.6g m/s^2\n", m.hull.lpp(),
+                  m.hull.beam(), m.hull.water_density(), m.hull.gravity());
       std::printf("  %zu stations, %zu strips\n", m.hull.stations().size(), m.hull.strips().size());
       for (const Row& r : rows(h, c)) {
         const bool zero = r.position && std::abs(r.value) < kZeroPosition * m.hull.lpp();
@@ -92,12 +94,15 @@ void run(const HydrostaticsOptions& o) {
 
 void add_hydrostatics_command(CLI::App& app) {
   auto opts = std::make_shared<HydrostaticsOptions>();
-  CLI::App* cmd = app.add_subcommand("hydrostatics", "Print the hydrostatics and mass properties of a hull file");
+  CLI::App* cmd =
+      app.add_subcommand("hydrostatics", "Print the hydrostatics and mass properties of a hull file");
   cmd->add_option("file", opts->file, "SMP card deck or TOML hull file")->required();
   cmd->add_flag("--json", opts->json, "Print JSON (SI units; x positions aft of the origin)");
-  cmd->add_option("--water-density", opts->water_density, "Water density in kg/m^3 (default: the file's, or 1025)");
+  cmd->add_option("--water-density", opts->water_density,
+                  "Water density in kg/m^3 (default: the file's, or 1025)");
   cmd->footer(
-      "Example:\n  seasweep hydrostatics configs/hulls/wigley-1.toml\n  seasweep hydrostatics configs/decks/box-barge.dck --json");
+      "Example:\n  seasweep hydrostatics configs/hulls/wigley-1.toml\n  seasweep hydrostatics "
+      "configs/decks/box-barge.dck --json");
   cmd->callback([opts] { run(*opts); });
 }
 

@@ -19,9 +19,9 @@ namespace {
 // The status a condition has before it is committed.
 constexpr const char* kPendingStatus = "pending";
 constexpr engine::ConditionStatus kStatuses[] = {
-    engine::ConditionStatus::not_computed,       engine::ConditionStatus::ok,
-    engine::ConditionStatus::ok_with_warnings,   engine::ConditionStatus::numerical_failure,
-    engine::ConditionStatus::invalid_input,      engine::ConditionStatus::internal_error,
+    engine::ConditionStatus::not_computed,      engine::ConditionStatus::ok,
+    engine::ConditionStatus::ok_with_warnings,  engine::ConditionStatus::numerical_failure,
+    engine::ConditionStatus::invalid_input,     engine::ConditionStatus::internal_error,
     engine::ConditionStatus::roll_not_converged};
 
 // One condition of the store with its status ("pending" when not yet committed) and message.
@@ -40,12 +40,13 @@ std::vector<ConditionLine> condition_lines(const io::StoreReader& reader, const 
   const std::vector<std::int8_t> status = reader.status();
   std::vector<ConditionLine> out;
   for (std::size_t id = 0; id < done.size(); ++id) {
-    const std::string name =
-        done[id] ? engine::status_name(static_cast<engine::ConditionStatus>(status[id])) : std::string(kPendingStatus);
+    const std::string name = done[id] ? engine::status_name(static_cast<engine::ConditionStatus>(status[id]))
+                                      : std::string(kPendingStatus);
     if (!keep(done[id] != 0, status[id], name)) continue;
     const engine::ConditionIndex i = grid.index(id);
     out.push_back({id, spec.hulls[i.hull].name, name, done[id] ? reader.text("message", id) : std::string(),
-                   spec.headings_deg[i.heading], spec.froude_numbers[i.froude], spec.wave_steepness[i.steepness]});
+                   spec.headings_deg[i.heading], spec.froude_numbers[i.froude],
+                   spec.wave_steepness[i.steepness]});
   }
   return out;
 }
@@ -53,12 +54,15 @@ std::vector<ConditionLine> condition_lines(const io::StoreReader& reader, const 
 // The committed conditions without data (a negative status, e.g. roll_not_converged), with their
 // messages: "failed" in the summary must not hide why.
 std::vector<ConditionLine> failed_conditions(const io::StoreReader& reader) {
-  return condition_lines(reader, [](bool done, std::int8_t status, const std::string&) { return done && status < 0; });
+  return condition_lines(
+      reader, [](bool done, std::int8_t status, const std::string&) { return done && status < 0; });
 }
 
 Json json_condition(const ConditionLine& f) {
-  return {{"condition_id", f.id},       {"hull", f.hull},     {"heading_deg", f.heading}, {"froude_number", f.froude},
-          {"wave_steepness", f.steepness}, {"status", f.status}, {"message", f.message}};
+  return {{"condition_id", f.id},          {"hull", f.hull},
+          {"heading_deg", f.heading},      {"froude_number", f.froude},
+          {"wave_steepness", f.steepness}, {"status", f.status},
+          {"message", f.message}};
 }
 
 Json json_conditions(const std::vector<ConditionLine>& lines) {
@@ -68,8 +72,9 @@ Json json_conditions(const std::vector<ConditionLine>& lines) {
 }
 
 void print_condition(const ConditionLine& f) {
-  std::printf("    %zu: hull %s, heading %g deg, Fn %g, lambda/H %g: %s%s%s\n", f.id, f.hull.c_str(), f.heading, f.froude,
-              f.steepness, f.status.c_str(), f.message.empty() ? "" : ": ", f.message.c_str());
+  std::printf("    %zu: hull %s, heading %g deg, Fn %g, lambda/H %g: %s%s%s\n", f.id, f.hull.c_str(),
+              f.heading, f.froude, f.steepness, f.status.c_str(), f.message.empty() ? "" : ": ",
+              f.message.c_str());
 }
 
 // Lines of failed conditions the summary prints before "... and N more".
@@ -91,9 +96,10 @@ void run(const InspectOptions& o) {
     const std::vector<std::string> problems = reader.verify();
     for (const std::string& p : problems) std::cerr << p << "\n";
     if (!problems.empty()) {
-      throw io::StoreError(o.path, "", std::to_string(problems.size()) +
-                                           " part(s) of the store cannot be read (listed above); the store is damaged: "
-                                           "rerun the affected conditions into a new store");
+      throw io::StoreError(o.path, "",
+                           std::to_string(problems.size()) +
+                               " part(s) of the store cannot be read (listed above); the store is damaged: "
+                               "rerun the affected conditions into a new store");
     }
     if (!json) std::printf("verified: every chunk of %s passed its checksum\n", o.path.c_str());
   }
@@ -127,7 +133,9 @@ void run(const InspectOptions& o) {
               {"warnings", s.warnings},
               {"failed", s.failed},
               {"pending", s.pending},
-              {"shard", spec.shard_count ? Json(std::to_string(spec.shard_index + 1) + "/" + std::to_string(spec.shard_count)) : Json()},
+              {"shard", spec.shard_count ? Json(std::to_string(spec.shard_index + 1) + "/" +
+                                                std::to_string(spec.shard_count))
+                                         : Json()},
               {"failed_conditions", json_conditions(failed)},
               {"history", history},
               {"history_warnings", warnings}};
@@ -135,23 +143,25 @@ void run(const InspectOptions& o) {
     print_json(std::cout, j);
     return;
   }
-  std::printf("%s\n  SeaSweep %s, schema %lld, config sha256 %s\n", s.path.c_str(), s.seasweep_version.c_str(),
-              static_cast<long long>(s.schema_version), s.config_sha256.c_str());
+  std::printf("%s\n  SeaSweep %s, schema %lld, config sha256 %s\n", s.path.c_str(),
+              s.seasweep_version.c_str(), static_cast<long long>(s.schema_version), s.config_sha256.c_str());
   std::printf("  hulls (%zu):", s.hulls.size());
   for (const std::string& h : s.hulls) std::printf(" %s", h.c_str());
-  std::printf("\n  axes: %zu headings x %zu Froude numbers x %zu wave steepnesses, %zu wavelength ratios%s%s%s\n", s.headings,
-              s.froude_numbers, s.steepnesses, s.wavelength_ratios, s.loads ? ", loads" : "", s.pressures ? ", pressures" : "",
-              s.coefficients ? ", coefficients" : "");
-  std::printf("  conditions: %zu in all, %zu done (%zu ok, %zu with warnings, %zu failed), %zu pending\n", s.conditions, s.done, s.ok,
-              s.warnings, s.failed, s.pending);
-  if (spec.shard_count) std::printf("  shard %zu/%zu (a resume continues this slice)\n", spec.shard_index + 1, spec.shard_count);
+  std::printf(
+      "\n  axes: %zu headings x %zu Froude numbers x %zu wave steepnesses, %zu wavelength ratios%s%s%s\n",
+      s.headings, s.froude_numbers, s.steepnesses, s.wavelength_ratios, s.loads ? ", loads" : "",
+      s.pressures ? ", pressures" : "", s.coefficients ? ", coefficients" : "");
+  std::printf("  conditions: %zu in all, %zu done (%zu ok, %zu with warnings, %zu failed), %zu pending\n",
+              s.conditions, s.done, s.ok, s.warnings, s.failed, s.pending);
+  if (spec.shard_count)
+    std::printf("  shard %zu/%zu (a resume continues this slice)\n", spec.shard_index + 1, spec.shard_count);
   if (!history.empty()) {
     std::printf("  history (%zu resume(s)):\n", history.size());
     for (const std::string& h : history) std::printf("    %s\n", h.c_str());
   }
   if (listed) {
-    std::printf("  conditions%s%s (id: condition: status: message): %zu\n", o.status.empty() ? "" : " with status ",
-                o.status.c_str(), listed->size());
+    std::printf("  conditions%s%s (id: condition: status: message): %zu\n",
+                o.status.empty() ? "" : " with status ", o.status.c_str(), listed->size());
     for (const ConditionLine& f : *listed) print_condition(f);
     return;
   }
@@ -166,7 +176,8 @@ void run(const InspectOptions& o) {
 
 void add_inspect_command(CLI::App& app) {
   auto o = std::make_shared<InspectOptions>();
-  CLI::App* cmd = app.add_subcommand("inspect", "Summarise a store: hulls, axes, conditions done / failed / pending, config hash");
+  CLI::App* cmd = app.add_subcommand(
+      "inspect", "Summarise a store: hulls, axes, conditions done / failed / pending, config hash");
   cmd->add_option("store", o->path, "SeaSweep store (HDF5)")->required();
   cmd->add_flag("--json", o->json, "Print JSON");
   cmd->add_flag("--verify", o->verify,

@@ -6,7 +6,8 @@
 
 int main(int argc, char** argv) {
   using namespace seasweep;
-  CLI::App app{"SeaSweep: ship motions and sea loads in regular waves (Salvesen-Tuck-Faltinsen strip theory)"};
+  CLI::App app{
+      "SeaSweep: ship motions and sea loads in regular waves (Salvesen-Tuck-Faltinsen strip theory)"};
   app.set_version_flag("--version", std::string(SEASWEEP_VERSION));
   app.require_subcommand(1);
   apps::add_hydrostatics_command(app);

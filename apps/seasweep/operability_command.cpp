@@ -3,9 +3,9 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
-#include <fstream>
 #include <sstream>
 
 #include "apps/seasweep/commands.hpp"
@@ -102,7 +102,8 @@ std::vector<std::array<double, 3>> read_scatter(const std::string& path) {
     total += r[2];
     rows.push_back(r);
   }
-  if (rows.empty() || !(total > 0.0)) throw io::ConfigError(path + ": no sea state with a positive probability");
+  if (rows.empty() || !(total > 0.0))
+    throw io::ConfigError(path + ": no sea state with a positive probability");
   for (auto& r : rows) r[2] /= total;
   return rows;
 }
@@ -113,15 +114,18 @@ void run_operability(const OperabilityCliOptions& o) {
     throw io::ConfigError("--spectrum " + o.spectrum + ": expected jonswap or bretschneider");
   if (o.spectrum == "jonswap" && o.gamma < 1.0)
     throw io::ConfigError("--gamma " + g(o.gamma) + ": the JONSWAP peak enhancement must be at least 1");
-  if (o.spreading < 0.0) throw io::ConfigError("--spreading " + g(o.spreading) + ": the exponent s must be >= 0");
+  if (o.spreading < 0.0)
+    throw io::ConfigError("--spreading " + g(o.spreading) + ": the exponent s must be >= 0");
   io::OperabilityRequest req;
   req.spreading = o.spreading;
   std::vector<std::array<double, 3>> seas;
   if (!o.scatter.empty()) {
-    if (!o.hs.empty() || !o.tp.empty()) throw io::ConfigError("give either --scatter or --hs and --tp, not both");
+    if (!o.hs.empty() || !o.tp.empty())
+      throw io::ConfigError("give either --scatter or --hs and --tp, not both");
     seas = read_scatter(o.scatter);
   } else {
-    if (o.hs.empty() || o.tp.empty()) throw io::ConfigError("give the sea states: --hs and --tp, or --scatter FILE.csv");
+    if (o.hs.empty() || o.tp.empty())
+      throw io::ConfigError("give the sea states: --hs and --tp, or --scatter FILE.csv");
     for (double h : o.hs)
       for (double t : o.tp) {
         if (!(h > 0.0) || !(t > 0.0)) throw io::ConfigError("--hs and --tp must be positive");
@@ -144,7 +148,8 @@ void run_operability(const OperabilityCliOptions& o) {
     if (!o.plot_hull.empty()) {
       bool found = false;
       for (const io::HullInfo& h : spec.hulls) found = found || h.name == o.plot_hull;
-      if (!found) throw io::ConfigError(o.store + ": --plot-hull " + o.plot_hull + ": no such hull in the store");
+      if (!found)
+        throw io::ConfigError(o.store + ": --plot-hull " + o.plot_hull + ": no such hull in the store");
     }
     res = io::evaluate_operability(reader, o.store, criteria, req);
   }
@@ -157,23 +162,25 @@ void run_operability(const OperabilityCliOptions& o) {
   for (const io::OperabilityRow& r : res.rows) {
     std::string why = r.limiting >= 0 ? criteria.criteria[static_cast<std::size_t>(r.limiting)].label() : "";
     if (!r.note.empty()) why += (why.empty() ? "" : " ") + ("[" + r.note + "]");
-    std::printf("%-18s %6.3g %7.3g %8.4g %8s  %s\n", spec.hulls[r.hull].name.c_str(), spec.froude_numbers[r.froude],
-                spec.wave_steepness[r.steepness], spec.headings_deg[r.heading],
+    std::printf("%-18s %6.3g %7.3g %8.4g %8s  %s\n", spec.hulls[r.hull].name.c_str(),
+                spec.froude_numbers[r.froude], spec.wave_steepness[r.steepness], spec.headings_deg[r.heading],
                 std::isnan(r.index) ? "n/a" : g(r.index).c_str(), why.c_str());
   }
   std::cout.flush();
 
   if (!o.out_csv.empty()) {
     std::ostringstream c;
-    c << "hull,heading_deg,froude_number,speed_m_s,wave_steepness,spectrum,gamma,spreading_s,hs_m,tp_s,sea_weight";
+    c << "hull,heading_deg,froude_number,speed_m_s,wave_steepness,spectrum,gamma,spreading_s,hs_m,tp_s,sea_"
+         "weight";
     for (const io::Criterion& k : criteria.criteria) c << "," << k.label();
     c << ",all_pass,operability_index,limiting_criterion\n";
     for (const io::OperabilityRow& r : res.rows) {
       for (std::size_t q = 0; q < ns; ++q) {
-        c << spec.hulls[r.hull].name << "," << g(spec.headings_deg[r.heading]) << "," << g(spec.froude_numbers[r.froude])
-          << "," << g(r.speed) << "," << g(spec.wave_steepness[r.steepness]) << "," << o.spectrum << ","
-          << (o.spectrum == "jonswap" ? g(o.gamma) : "") << "," << g(o.spreading) << "," << g(req.seas[q].hs) << ","
-          << g(req.seas[q].tp) << "," << g(req.weights[q]);
+        c << spec.hulls[r.hull].name << "," << g(spec.headings_deg[r.heading]) << ","
+          << g(spec.froude_numbers[r.froude]) << "," << g(r.speed) << ","
+          << g(spec.wave_steepness[r.steepness]) << "," << o.spectrum << ","
+          << (o.spectrum == "jonswap" ? g(o.gamma) : "") << "," << g(o.spreading) << "," << g(req.seas[q].hs)
+          << "," << g(req.seas[q].tp) << "," << g(req.weights[q]);
         bool all = !r.values.empty();
         for (std::size_t k = 0; k < nc; ++k) {
           if (r.values.empty()) {
@@ -183,7 +190,11 @@ void run_operability(const OperabilityCliOptions& o) {
             all = all && r.values[q][k].pass;
           }
         }
-        c << "," << (r.values.empty() ? "" : all ? "1" : "0") << "," << (std::isnan(r.index) ? "" : g(r.index)) << ","
+        c << ","
+          << (r.values.empty() ? ""
+              : all            ? "1"
+                               : "0")
+          << "," << (std::isnan(r.index) ? "" : g(r.index)) << ","
           << (r.limiting >= 0 ? criteria.criteria[static_cast<std::size_t>(r.limiting)].label() : "") << "\n";
       }
     }
@@ -199,7 +210,9 @@ void run_operability(const OperabilityCliOptions& o) {
       bool found = false;
       for (std::size_t i = 0; i < spec.wave_steepness.size(); ++i)
         if (std::abs(spec.wave_steepness[i] - o.plot_steepness) < 1e-9) steep = i, found = true;
-      if (!found) throw io::ConfigError("--plot-steepness " + g(o.plot_steepness) + ": not on the store's wave_steepness axis");
+      if (!found)
+        throw io::ConfigError("--plot-steepness " + g(o.plot_steepness) +
+                              ": not on the store's wave_steepness axis");
     }
     io::OperabilityPolar p;
     p.headings_deg = spec.headings_deg;
@@ -208,8 +221,7 @@ void run_operability(const OperabilityCliOptions& o) {
     double lpp = 0.0;
     for (const io::NumericAttribute& a : spec.hulls[hull].attributes)
       if (a.name == "Lpp") lpp = a.value;
-    for (std::size_t f = 0; f < spec.froude_numbers.size(); ++f)
-    {
+    for (std::size_t f = 0; f < spec.froude_numbers.size(); ++f) {
       const double v = spec.froude_numbers[f] * std::sqrt(spec.gravity * lpp);
       char b[96];
       std::snprintf(b, sizeof b, "Fn %g, %.3g m/s (%.3g kn)", spec.froude_numbers[f], v, v * 3600.0 / 1852.0);
@@ -222,11 +234,15 @@ void run_operability(const OperabilityCliOptions& o) {
     }
     for (const io::Criterion& k : criteria.criteria) p.criteria.push_back(limit_text(k));
     p.title = "Operability: " + spec.hulls[hull].name + ", criteria " + criteria.name;
-    std::string sea_text = ns == 1 ? "Hs " + g(req.seas[0].hs) + " m, Tp " + g(req.seas[0].tp) + " s"
-                   : std::to_string(ns) + " sea states (" + (o.scatter.empty() ? "Hs x Tp, equal weights" : "scatter table") + ")";
-    p.subtitle = (o.spectrum == "jonswap" ? "JONSWAP (gamma " + g(o.gamma) + ")" : std::string("Bretschneider")) + ", " +
-                 sea_text + ", " + (o.spreading > 0 ? "cos^" + g(2 * o.spreading) + " spreading" : "long-crested") +
-                 ", lambda/H " + g(spec.wave_steepness[steep]) + "; port half mirrored";
+    std::string sea_text = ns == 1
+                               ? "Hs " + g(req.seas[0].hs) + " m, Tp " + g(req.seas[0].tp) + " s"
+                               : std::to_string(ns) + " sea states (" +
+                                     (o.scatter.empty() ? "Hs x Tp, equal weights" : "scatter table") + ")";
+    p.subtitle =
+        (o.spectrum == "jonswap" ? "JONSWAP (gamma " + g(o.gamma) + ")" : std::string("Bretschneider")) +
+        ", " + sea_text + ", " +
+        (o.spreading > 0 ? "cos^" + g(2 * o.spreading) + " spreading" : "long-crested") + ", lambda/H " +
+        g(spec.wave_steepness[steep]) + "; port half mirrored";
     io::write_file_atomically(o.plot, io::operability_polar_svg(p));
     std::cerr << "wrote " << o.plot << "\n";
   }
@@ -239,11 +255,14 @@ void run_operability(const OperabilityCliOptions& o) {
     t.spectrum = o.spectrum;
     t.gamma = o.spectrum == "jonswap" ? o.gamma : std::nan("");
     t.spreading = o.spreading;
-    for (const io::Criterion& k : criteria.criteria) t.criteria.push_back(k.label()), t.limits.push_back(k.limit);
+    for (const io::Criterion& k : criteria.criteria)
+      t.criteria.push_back(k.label()), t.limits.push_back(k.limit);
     for (std::size_t q = 0; q < ns; ++q) t.hs.push_back(req.seas[q].hs), t.tp.push_back(req.seas[q].tp);
     t.weight = req.weights;
-    // Rows come in (hull, Froude, steepness, heading) order; the store's is (hull, heading, Froude, steepness).
-    const std::size_t nh = spec.headings_deg.size(), nf = spec.froude_numbers.size(), nl = spec.wave_steepness.size();
+    // Rows come in (hull, Froude, steepness, heading) order; the store's is (hull, heading, Froude,
+    // steepness).
+    const std::size_t nh = spec.headings_deg.size(), nf = spec.froude_numbers.size(),
+                      nl = spec.wave_steepness.size();
     const std::size_t n = spec.hulls.size() * nh * nf * nl;
     t.index.assign(n, std::nan(""));
     t.limiting.assign(n, -1.0);
@@ -274,16 +293,20 @@ void add_operability_command(CLI::App& app) {
                   "Instead of --hs/--tp: CSV with columns hs_m, tp_s, probability (normalised by their sum)");
   cmd->add_option("--spectrum", opts->spectrum, "jonswap or bretschneider")->capture_default_str();
   cmd->add_option("--gamma", opts->gamma, "JONSWAP peak enhancement")->capture_default_str();
-  cmd->add_option("--spreading", opts->spreading, "cos^2s spreading exponent s; 0: long-crested")->capture_default_str();
+  cmd->add_option("--spreading", opts->spreading, "cos^2s spreading exponent s; 0: long-crested")
+      ->capture_default_str();
   cmd->add_option("--out-csv", opts->out_csv, "Table of every criterion value per condition and sea state");
   cmd->add_option("--plot", opts->plot, "Polar diagram of the operability index (SVG)");
   cmd->add_option("--plot-hull", opts->plot_hull, "Hull of the diagram (default: the first)");
-  cmd->add_option("--plot-steepness", opts->plot_steepness, "Wave steepness of the diagram (default: the first)");
+  cmd->add_option("--plot-steepness", opts->plot_steepness,
+                  "Wave steepness of the diagram (default: the first)");
   cmd->add_flag("--no-store", opts->no_store, "Do not write /operability/<name> into the store");
   cmd->footer(
-      "Example:\n  seasweep operability configs/sweeps/quickstart.h5 --criteria configs/criteria/nordforsk-1987-merchant.toml "
+      "Example:\n  seasweep operability configs/sweeps/quickstart.h5 --criteria "
+      "configs/criteria/nordforsk-1987-merchant.toml "
       "--spectrum jonswap --hs 0.1 --tp 1.4 --out-csv op.csv --plot op.svg\n"
-      "The index is the weighted fraction of the sea states in which every criterion holds (docs/user-guide.md).");
+      "The index is the weighted fraction of the sea states in which every criterion holds "
+      "(docs/user-guide.md).");
   cmd->callback([opts] { run_operability(*opts); });
 }
 

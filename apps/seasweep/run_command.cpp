@@ -8,8 +8,8 @@
 #include "apps/seasweep/commands.hpp"
 #include "apps/seasweep/sweep_execution.hpp"
 #include "io/atomic_file.hpp"
-#include "io/hash/sha256.hpp"
 #include "io/errors.hpp"
+#include "io/hash/sha256.hpp"
 #include "io/report/motion_table.hpp"
 #include "io/report/smp_report.hpp"
 
@@ -90,7 +90,8 @@ int run(RunOptions& o) {
 
 void add_run_command(CLI::App& app) {
   auto opts = std::make_shared<RunOptions>();
-  CLI::App* cmd = app.add_subcommand("run", "Solve the conditions a deck or TOML hull file asks for (Data Card Sets 16-20)");
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Solve the conditions a deck or TOML hull file asks for (Data Card Sets 16-20)");
   cmd->add_option("file", opts->file, "SMP card deck or TOML hull file")->required();
   cmd->add_option("--csv", opts->csv, "Also write the motions as tidy CSV (one row per value)");
   cmd->add_option(
@@ -100,9 +101,11 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("-o,--out", opts->sweep.out, "Also write the results into this store (HDF5)");
   cmd->add_flag("--no-tables", opts->quiet_tables, "Do not print the motion tables");
   cmd->add_flag("--coefficients", opts->coefficients,
-                "Also store the 6x6 added mass, damping, restoring and mass matrices and the exciting forces (with --out; "
+                "Also store the 6x6 added mass, damping, restoring and mass matrices and the exciting forces "
+                "(with --out; "
                 "`seasweep export --format wamit` needs them)");
-  cmd->add_option("--water-density", opts->water_density, "Water density in kg/m^3 (default: the file's, or 1025)");
+  cmd->add_option("--water-density", opts->water_density,
+                  "Water density in kg/m^3 (default: the file's, or 1025)");
   add_sweep_options(cmd, opts->sweep);
   cmd->footer(
       "Examples:\n"

@@ -44,13 +44,15 @@ std::string ids_text(const std::vector<std::size_t>& ids) {
 
 }  // namespace
 
-int execute_sweep(const io::SweepConfig& config, const SweepCliOptions& o, bool store, engine::ResultSink* observer) {
+int execute_sweep(const io::SweepConfig& config, const SweepCliOptions& o, bool store,
+                  engine::ResultSink* observer) {
   io::SweepRequest request;
   request.store = store ? (o.out.empty() ? config.store : o.out) : "";
   request.resume = o.resume;
   request.force = o.force;
   request.overwrite = o.overwrite;
-  request.shard = o.shard.empty() ? io::shard_from_slurm_environment() : std::optional<io::Shard>(io::parse_shard(o.shard));
+  request.shard = o.shard.empty() ? io::shard_from_slurm_environment()
+                                  : std::optional<io::Shard>(io::parse_shard(o.shard));
   request.threads = o.threads;
   request.sections_cache = o.sections_cache;
   request.stop = &g_stop;
@@ -69,22 +71,26 @@ int execute_sweep(const io::SweepConfig& config, const SweepCliOptions& o, bool 
 
   if (o.verbosity != Verbosity::quiet) {
     for (const std::string& n : out.notes) std::cerr << "note: " << n << "\n";
-    std::fprintf(stderr, "%s: %zu conditions written (%zu with warnings, %zu failed) in %.1f s, %.2f conditions/s\n",
-                 config.name.c_str(), s.written, s.warned, s.failed, s.wall_seconds, s.wall_seconds > 0 ? s.written / s.wall_seconds : 0.0);
+    std::fprintf(stderr,
+                 "%s: %zu conditions written (%zu with warnings, %zu failed) in %.1f s, %.2f conditions/s\n",
+                 config.name.c_str(), s.written, s.warned, s.failed, s.wall_seconds,
+                 s.wall_seconds > 0 ? s.written / s.wall_seconds : 0.0);
     if (out.shard) {
-      std::fprintf(stderr, "  shard %zu/%zu: %zu of the %zu conditions\n", out.shard->index + 1, out.shard->count,
-                   out.shard_conditions, out.total_conditions);
+      std::fprintf(stderr, "  shard %zu/%zu: %zu of the %zu conditions\n", out.shard->index + 1,
+                   out.shard->count, out.shard_conditions, out.total_conditions);
     }
-    if (out.already_done) std::fprintf(stderr, "  %zu conditions were already done and were not recomputed\n", out.already_done);
+    if (out.already_done)
+      std::fprintf(stderr, "  %zu conditions were already done and were not recomputed\n", out.already_done);
     if (o.verbosity == Verbosity::verbose) {
-      std::fprintf(stderr, "  time: section tables %.2f s, conditions %.2f s (worker time), writer %.2f s\n", s.section_seconds,
-                   s.solve_seconds, s.write_seconds);
+      std::fprintf(stderr, "  time: section tables %.2f s, conditions %.2f s (worker time), writer %.2f s\n",
+                   s.section_seconds, s.solve_seconds, s.write_seconds);
     }
     if (!request.store.empty()) std::fprintf(stderr, "  store: %s\n", request.store.c_str());
   }
   if (!s.failures.empty()) {
     std::cerr << "failed conditions, grouped by reason:\n";
-    for (const auto& [message, ids] : s.failures) std::cerr << "  " << ids.size() << " x " << message << "\n    ids: " << ids_text(ids) << "\n";
+    for (const auto& [message, ids] : s.failures)
+      std::cerr << "  " << ids.size() << " x " << message << "\n    ids: " << ids_text(ids) << "\n";
   }
   if (s.interrupted) {
     std::cerr << "interrupted: " << s.written << " of " << s.planned << " conditions were committed";
@@ -92,7 +98,9 @@ int execute_sweep(const io::SweepConfig& config, const SweepCliOptions& o, bool 
       // A shard from the Slurm environment is named too, so the line works outside the job array.
       const bool named = o.rerun.find("--shard") != std::string::npos;
       std::cerr << "; resume with: " << o.rerun
-                << (out.shard && !named ? " --shard " + std::to_string(out.shard->index + 1) + "/" + std::to_string(out.shard->count) : "")
+                << (out.shard && !named ? " --shard " + std::to_string(out.shard->index + 1) + "/" +
+                                              std::to_string(out.shard->count)
+                                        : "")
                 << " --resume";
     }
     std::cerr << "\n";

@@ -14,7 +14,7 @@ struct SweepCliOptions {
   bool resume = false;
   bool force = false;
   bool overwrite = false;
-  std::string shard;  // "K/N"; empty: SLURM_ARRAY_TASK_* if set, else the whole matrix
+  std::string shard;           // "K/N"; empty: SLURM_ARRAY_TASK_* if set, else the whole matrix
   std::string sections_cache;  // folder of `seasweep sections` caches; empty: build every section table
   Verbosity verbosity = Verbosity::normal;
   // How to rerun, for the interrupt message ("seasweep sweep CONFIG").
@@ -23,6 +23,7 @@ struct SweepCliOptions {
 
 // Runs `config` into its store (or none when `store` is false), with SIGINT/SIGTERM/SIGHUP finishing the
 // conditions in flight. Returns the exit code (0 ok, 1 some conditions failed, 130 interrupted).
-int execute_sweep(const io::SweepConfig& config, const SweepCliOptions& options, bool store, engine::ResultSink* observer);
+int execute_sweep(const io::SweepConfig& config, const SweepCliOptions& options, bool store,
+                  engine::ResultSink* observer);
 
 }  // namespace seasweep::apps

@@ -7,24 +7,31 @@ namespace seasweep::engine {
 
 SectionTableBuilder section_table_builder(const ShipModel& ship, const CloseFitOptions& options) {
   std::vector<double> grid = section_frequency_grid(ship.hull, ship.options.frequency_grid);
-  return SectionTableBuilder(section_table_input(ship.hull, std::move(grid), ship.options.irregular_frequencies, options));
+  return SectionTableBuilder(
+      section_table_input(ship.hull, std::move(grid), ship.options.irregular_frequencies, options));
 }
 
-std::vector<PreparedPoint> prepared_points(const std::vector<ShipPointRequest>& points, double origin_from_fp) {
+std::vector<PreparedPoint> prepared_points(const std::vector<ShipPointRequest>& points,
+                                           double origin_from_fp) {
   std::vector<PreparedPoint> out;
-  for (const ShipPointRequest& p : points) out.push_back({{p.x_from_fp - origin_from_fp, p.y, p.z}, p.motion, p.relative});
+  for (const ShipPointRequest& p : points)
+    out.push_back({{p.x_from_fp - origin_from_fp, p.y, p.z}, p.motion, p.relative});
   return out;
 }
 
 PreparedHull make_prepared_hull(const ShipModel& ship, SectionTable table) {
   StripModel model = make_strip_model(ship);
   std::optional<ViscousRollDampingModel> roll;
-  if (ship.roll_damping.model != RollDampingModel::none) roll.emplace(ship.hull, ship.roll_damping, model.mass.zg);
+  if (ship.roll_damping.model != RollDampingModel::none)
+    roll.emplace(ship.hull, ship.roll_damping, model.mass.zg);
   std::vector<SectionMass> masses;
   if (const auto* s = std::get_if<std::vector<SectionMass>>(&ship.mass)) masses = *s;
   std::vector<PreparedPoint> points = prepared_points(ship.points, model.hydrostatics.origin_from_fp);
-  return {std::move(model),  std::move(table), std::move(roll), ship.conditions, ship.roll_damping, ship.hull, std::move(masses),
-          ship.options.pressure_sections, std::move(points), sectional_mean_drafts(ship.hull)};
+  return {std::move(model),  std::move(table),
+          std::move(roll),   ship.conditions,
+          ship.roll_damping, ship.hull,
+          std::move(masses), ship.options.pressure_sections,
+          std::move(points), sectional_mean_drafts(ship.hull)};
 }
 
 PreparedHull prepare_hull(const ShipModel& ship, const CloseFitOptions& options) {

@@ -18,7 +18,8 @@ struct PreparedPoint {
 };
 
 // The one conversion of the input files' points to the program frame (docs/conventions.md).
-std::vector<PreparedPoint> prepared_points(const std::vector<ShipPointRequest>& points, double origin_from_fp);
+std::vector<PreparedPoint> prepared_points(const std::vector<ShipPointRequest>& points,
+                                           double origin_from_fp);
 
 struct PreparedHull {
   StripModel model;

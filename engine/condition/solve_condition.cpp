@@ -32,7 +32,8 @@ std::optional<double> roll_estimate(const PreparedHull& hull, const Condition& c
 }
 
 // The motions of the hull's points at wavelength w (docs/theory/point-motion.md), for the roles asked.
-void point_outputs(ConditionResult& r, const std::vector<PreparedPoint>& points, const WavelengthState& s, std::size_t w) {
+void point_outputs(ConditionResult& r, const std::vector<PreparedPoint>& points, const WavelengthState& s,
+                   std::size_t w) {
   for (std::size_t p = 0; p < points.size(); ++p) {
     const std::size_t i = w * points.size() + p;
     if (points[p].motion) {
@@ -73,8 +74,8 @@ void blank_roll_coupled(ConditionResult& r, const std::vector<PreparedPoint>& po
 
 }  // namespace
 
-ConditionResult solve_condition(const PreparedHull& hull, const Condition& condition, const std::vector<double>& ratios,
-                                const SolveOptions& options) {
+ConditionResult solve_condition(const PreparedHull& hull, const Condition& condition,
+                                const std::vector<double>& ratios, const SolveOptions& options) {
   ConditionResult r;
   r.condition = condition;
   const std::size_t nw = ratios.size();
@@ -89,7 +90,8 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
   r.relative_motion.assign(nw * r.n_points, cd(std::nan(""), std::nan("")));
   try {
     std::vector<WavelengthState> states = assemble_wavelengths(
-        hull.model, hull.table, condition, ratios, {options.low_encounter_frequency, options.minimum_encounter_frequency}, r.warnings);
+        hull.model, hull.table, condition, ratios,
+        {options.low_encounter_frequency, options.minimum_encounter_frequency}, r.warnings);
     for (WavelengthState& s : states) {
       if (s.computed) solve_vertical(s);
     }
@@ -98,8 +100,10 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
       // Option 2's totals are given per Froude number of the file (Set 32).
       const auto f = position(hull.own_conditions.froude_numbers, condition.froude_number);
       if (!f) {
-        throw ModelError("viscous roll damping", "Option 2 (IDAMP = 2) gives B2, B3 per Froude number of the hull file (Data Card "
-                                                 "Set 32); Fn = " + message_number(condition.froude_number) + " is not one of them");
+        throw ModelError("viscous roll damping",
+                         "Option 2 (IDAMP = 2) gives B2, B3 per Froude number of the hull file (Data Card "
+                         "Set 32); Fn = " +
+                             message_number(condition.froude_number) + " is not one of them");
       }
       froude_index = *f;
     }
@@ -107,17 +111,23 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
     roll.linearisation = options.roll_linearisation;
     roll.tolerance = options.roll_tolerance;
     roll.max_iterations = options.roll_max_iterations;
-    roll.initial_estimate = options.roll_initial_estimate ? options.roll_initial_estimate : roll_estimate(hull, condition);
+    roll.initial_estimate =
+        options.roll_initial_estimate ? options.roll_initial_estimate : roll_estimate(hull, condition);
     const double wave_slope = std::numbers::pi / condition.wave_steepness;  // k zeta_a = pi / (lambda/H)
-    r.roll = iterate_roll(states, hull.roll_damping ? &*hull.roll_damping : nullptr, wave_slope, froude_index, roll, r.warnings);
+    r.roll = iterate_roll(states, hull.roll_damping ? &*hull.roll_damping : nullptr, wave_slope, froude_index,
+                          roll, r.warnings);
 
-    // Shears per rho g zeta_a B Lpp, moments per rho g zeta_a B Lpp^2, pressure per rho g zeta_a (docs/conventions.md).
+    // Shears per rho g zeta_a B Lpp, moments per rho g zeta_a B Lpp^2, pressure per rho g zeta_a
+    // (docs/conventions.md).
     const StripModel& m = hull.model;
-    const double rho_g = m.density * m.gravity, shear_scale = rho_g * m.beam * m.lpp, moment_scale = shear_scale * m.lpp;
+    const double rho_g = m.density * m.gravity, shear_scale = rho_g * m.beam * m.lpp,
+                 moment_scale = shear_scale * m.lpp;
     std::vector<PressurePoint> points;
     if (options.loads) {
       if (hull.section_masses.empty()) {
-        throw ModelError("loads", "need sectional mass data (Data Card Sets 10-14, IT = 0; [mass] kind = \"sectional\" in TOML)");
+        throw ModelError(
+            "loads",
+            "need sectional mass data (Data Card Sets 10-14, IT = 0; [mass] kind = \"sectional\" in TOML)");
       }
       r.n_cuts = hull.hull.cuts_from_fp().size();
       r.load.assign(nw * r.n_cuts * kLoadComponents, cd(std::nan(""), std::nan("")));
@@ -151,9 +161,11 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
       r.low_encounter_frequency[w] = s.low_frequency ? 1 : 0;
       if (!s.computed) continue;
       // Translations per wave amplitude, rotations per wave slope k zeta_a (zeta_a = 1 here).
-      for (int j = 0; j < kDegreesOfFreedom; ++j) r.motion[w * kDegreesOfFreedom + j] = j < 3 ? s.eta(j) : s.eta(j) / s.wave.wavenumber;
+      for (int j = 0; j < kDegreesOfFreedom; ++j)
+        r.motion[w * kDegreesOfFreedom + j] = j < 3 ? s.eta(j) : s.eta(j) / s.wave.wavenumber;
       point_outputs(r, hull.points, s, w);
-      if (hull.mean_drafts.size() == m.spans.size()) r.added_resistance[w] = gerritsma_beukelman(s, m, hull.mean_drafts).coefficient;
+      if (hull.mean_drafts.size() == m.spans.size())
+        r.added_resistance[w] = gerritsma_beukelman(s, m, hull.mean_drafts).coefficient;
       if (options.coefficients) {
         // T = omega_e^2 A - i omega_e B (wavelength_state.hpp), omega_e with its sign.
         const double we = s.wave.encounter_frequency;
@@ -168,35 +180,43 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
         }
       }
       if (options.loads) {
-        const SectionalLoads l = sectional_loads(m, hull.hull, hull.table, hull.section_masses, s, options.load_options);
+        const SectionalLoads l =
+            sectional_loads(m, hull.hull, hull.table, hull.section_masses, s, options.load_options);
         if (m.options.diffraction_speed_terms == DiffractionSpeedTerms::stf &&
             diffraction_speed_factor(s.wave) > kDiffractionSpeedFactorWarning)
           ++diffraction_speed_flagged;
         for (std::size_t c = 0; c < r.n_cuts; ++c) {
           for (int v = 0; v < kLoadComponents; ++v) {
-            r.load[(w * r.n_cuts + c) * kLoadComponents + v] = l.cuts[c](v) / (v <= kVerticalShear ? shear_scale : moment_scale);
+            r.load[(w * r.n_cuts + c) * kLoadComponents + v] =
+                l.cuts[c](v) / (v <= kVerticalShear ? shear_scale : moment_scale);
           }
         }
       }
       if (!points.empty()) {
-        const std::vector<PointPressure> p = hull_pressures(m, hull.hull, hull.table, s, points, {options.diffraction_pressure, hull.table.solve_options()});
-        for (std::size_t i = 0; i < points.size(); ++i) r.pressure[w * points.size() + i] = p[i].total() / rho_g;
+        const std::vector<PointPressure> p = hull_pressures(
+            m, hull.hull, hull.table, s, points, {options.diffraction_pressure, hull.table.solve_options()});
+        for (std::size_t i = 0; i < points.size(); ++i)
+          r.pressure[w * points.size() + i] = p[i].total() / rho_g;
       }
     }
-    const std::size_t flagged = std::count(r.low_encounter_frequency.begin(), r.low_encounter_frequency.end(), 1);
+    const std::size_t flagged =
+        std::count(r.low_encounter_frequency.begin(), r.low_encounter_frequency.end(), 1);
     if (flagged > 0) {
-      r.warnings.push_back(std::to_string(flagged) + " of " + std::to_string(nw) + " wavelengths have |omega_e| sqrt(L/g) below " +
-                           message_number(options.low_encounter_frequency) + " (low_encounter_frequency): strip theory is unrealistic there");
+      r.warnings.push_back(std::to_string(flagged) + " of " + std::to_string(nw) +
+                           " wavelengths have |omega_e| sqrt(L/g) below " +
+                           message_number(options.low_encounter_frequency) +
+                           " (low_encounter_frequency): strip theory is unrealistic there");
     }
     if (diffraction_speed_flagged > 0) {
-      r.warnings.push_back(std::to_string(diffraction_speed_flagged) + " of " + std::to_string(nw) +
-                           " wavelengths have |omega_0 / omega_e| above " + message_number(kDiffractionSpeedFactorWarning) +
-                           ": the STF diffraction speed terms multiply the sectional diffraction force there, so the "
-                           "shears and torsion are unreliable (docs/theory/sea-loads.md §9)");
+      r.warnings.push_back(
+          std::to_string(diffraction_speed_flagged) + " of " + std::to_string(nw) +
+          " wavelengths have |omega_0 / omega_e| above " + message_number(kDiffractionSpeedFactorWarning) +
+          ": the STF diffraction speed terms multiply the sectional diffraction force there, so the "
+          "shears and torsion are unreliable (docs/theory/sea-loads.md §9)");
     }
-    r.status = !r.roll.converged ? ConditionStatus::roll_not_converged
-               : r.warnings.empty()  ? ConditionStatus::ok
-                                     : ConditionStatus::ok_with_warnings;
+    r.status = !r.roll.converged    ? ConditionStatus::roll_not_converged
+               : r.warnings.empty() ? ConditionStatus::ok
+                                    : ConditionStatus::ok_with_warnings;
     for (const std::string& w : r.warnings) r.message += (r.message.empty() ? "" : "; ") + w;
   } catch (const NumericalError& e) {
     r.status = ConditionStatus::numerical_failure;
@@ -213,7 +233,8 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
   } else if (static_cast<int>(r.status) < 0) {
     for (auto* v : {&r.motion, &r.load, &r.pressure, &r.excitation, &r.point_motion, &r.relative_motion})
       std::fill(v->begin(), v->end(), cd(std::nan(""), std::nan("")));
-    for (auto* v : {&r.added_mass, &r.damping, &r.viscous_roll_damping, &r.added_resistance}) std::fill(v->begin(), v->end(), std::nan(""));
+    for (auto* v : {&r.added_mass, &r.damping, &r.viscous_roll_damping, &r.added_resistance})
+      std::fill(v->begin(), v->end(), std::nan(""));
   }
   return r;
 }

@@ -18,9 +18,10 @@ struct SolveOptions {
   RollLinearisation roll_linearisation = RollLinearisation::smp_maximum;
   double roll_tolerance = kRollToleranceRad;
   int roll_max_iterations = kRollMaxIterations;
-  std::optional<double> roll_initial_estimate;  // rad, for every condition; otherwise THMD (Set 31) or the wave slope
-  bool loads = false;      // V2-V6 at every cut (needs sectional mass data, Sets 10-14)
-  bool pressures = false;  // at the offset points of the hull's Set 29 sections
+  std::optional<double>
+      roll_initial_estimate;  // rad, for every condition; otherwise THMD (Set 31) or the wave slope
+  bool loads = false;         // V2-V6 at every cut (needs sectional mass data, Sets 10-14)
+  bool pressures = false;     // at the offset points of the hull's Set 29 sections
   DiffractionPressure diffraction_pressure = DiffractionPressure::uniform;
   bool coefficients = false;  // A, B, F per wavelength, C and M (ConditionResult)
   LoadOptions load_options;
@@ -33,7 +34,8 @@ struct SolveOptions {
 // damping of the hull's model by the quasi-linear roll iteration (engine/roll/roll_iteration.hpp);
 // then the sectional loads and pressures from the same per-wavelength state (engine/loads).
 // Numerical failures become the result's status, never an exception.
-ConditionResult solve_condition(const PreparedHull& hull, const Condition& condition, const std::vector<double>& wavelength_ratios,
+ConditionResult solve_condition(const PreparedHull& hull, const Condition& condition,
+                                const std::vector<double>& wavelength_ratios,
                                 const SolveOptions& options = {});
 
 }  // namespace seasweep::engine

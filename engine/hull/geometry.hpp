@@ -13,7 +13,8 @@ struct Point2 {
 };
 
 enum class SectionKind {
-  surface_piercing,  // first point (y, 0) on the waterline, last point (0, z) on the centreplane (manual Fig. 4)
+  surface_piercing,  // first point (y, 0) on the waterline, last point (0, z) on the centreplane (manual Fig.
+                     // 4)
   submerged,         // first and last points on the centreplane, all below the surface (manual Fig. 5)
 };
 

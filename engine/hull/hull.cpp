@@ -13,12 +13,14 @@ std::string station_label(std::size_t i, const Station& s) {
 }
 
 void require_positive(const std::string& field, double v) {
-  if (!(v > 0.0) || !std::isfinite(v)) throw ModelError(field, "must be a positive number, found " + std::to_string(v));
+  if (!(v > 0.0) || !std::isfinite(v))
+    throw ModelError(field, "must be a positive number, found " + std::to_string(v));
 }
 
 }  // namespace
 
-Hull::Hull(std::string name, double lpp, double beam, std::vector<Station> stations, double water_density, double gravity)
+Hull::Hull(std::string name, double lpp, double beam, std::vector<Station> stations, double water_density,
+           double gravity)
     : name_(std::move(name)),
       lpp_(lpp),
       beam_(beam),
@@ -33,14 +35,18 @@ Hull::Hull(std::string name, double lpp, double beam, std::vector<Station> stati
   if (n < 3) throw ModelError("stations", "a hull needs at least 3 stations, found " + std::to_string(n));
   for (std::size_t i = 0; i < n; ++i) {
     const Station& s = stations_[i];
-    if (!std::isfinite(s.x_from_fp)) throw ModelError("stations", station_label(i, s) + " has a non-finite position");
+    if (!std::isfinite(s.x_from_fp))
+      throw ModelError("stations", station_label(i, s) + " has a non-finite position");
     if (i > 0 && !(s.x_from_fp > stations_[i - 1].x_from_fp)) {
-      throw ModelError("stations", station_label(i, s) + " does not lie aft of " + station_label(i - 1, stations_[i - 1]) +
+      throw ModelError("stations", station_label(i, s) + " does not lie aft of " +
+                                       station_label(i - 1, stations_[i - 1]) +
                                        "; stations must be strictly increasing from fore to aft");
     }
     const bool extreme = (i == 0 || i == n - 1);
     if (extreme && !s.offsets.empty()) {
-      throw ModelError("stations", station_label(i, s) + " is an extreme station and carries no offsets (zero area, manual III-A.1)");
+      throw ModelError(
+          "stations",
+          station_label(i, s) + " is an extreme station and carries no offsets (zero area, manual III-A.1)");
     }
     if (!extreme) {
       if (s.offsets.empty()) throw ModelError("stations", station_label(i, s) + " has no offsets");
@@ -71,11 +77,11 @@ Hull Hull::with_strip_ends(StripEnds ends) const {
   Hull h = *this;
   h.strip_ends_ = ends;
   const bool extend = ends == StripEnds::extreme_stations;
-  h.strips_.front().begin_from_fp = extend ? stations_.front().x_from_fp
-                                           : 0.5 * (stations_[0].x_from_fp + stations_[1].x_from_fp);
+  h.strips_.front().begin_from_fp =
+      extend ? stations_.front().x_from_fp : 0.5 * (stations_[0].x_from_fp + stations_[1].x_from_fp);
   const std::size_t n = stations_.size();
-  h.strips_.back().end_from_fp = extend ? stations_.back().x_from_fp
-                                        : 0.5 * (stations_[n - 2].x_from_fp + stations_[n - 1].x_from_fp);
+  h.strips_.back().end_from_fp =
+      extend ? stations_.back().x_from_fp : 0.5 * (stations_[n - 2].x_from_fp + stations_[n - 1].x_from_fp);
   return h;
 }
 

@@ -76,14 +76,14 @@ Hydrostatics compute_hydrostatics(const Hull& hull, const MassModel& mass, const
   const double breadth = 2.0 * largest_half_breadth, beam_error = hull.beam() / breadth - 1.0;
   if (std::abs(beam_error) > kBeamContradiction) {
     std::ostringstream w;
-    w << "BEAM " << hull.beam() << " m contradicts the offsets, whose largest breadth is " << breadth << " m ("
-      << 100.0 * beam_error << " %, more than " << 100.0 * kBeamContradiction << " %)";
+    w << "BEAM " << hull.beam() << " m contradicts the offsets, whose largest breadth is " << breadth
+      << " m (" << 100.0 * beam_error << " %, more than " << 100.0 * kBeamContradiction << " %)";
     throw ModelError("beam", w.str());
   }
   if (std::abs(beam_error) > kBeamMismatchWarning) {
     std::ostringstream w;
-    w << "BEAM " << hull.beam() << " m differs from the largest breadth of the offsets " << breadth << " m by "
-      << 100.0 * beam_error << " % (more than " << 100.0 * kBeamMismatchWarning << " %)";
+    w << "BEAM " << hull.beam() << " m differs from the largest breadth of the offsets " << breadth
+      << " m by " << 100.0 * beam_error << " % (more than " << 100.0 * kBeamMismatchWarning << " %)";
     h.warnings.push_back(w.str());
   }
   if (!(std::abs(h.gm_t) <= kMaxMetacentricHeightToBeam * hull.beam())) {
@@ -95,13 +95,15 @@ Hydrostatics compute_hydrostatics(const Hull& hull, const MassModel& mass, const
   }
   if (h.gm_t < 0.0) {
     std::ostringstream w;
-    w << "the transverse metacentric height GM " << h.gm_t << " m is negative: the ship is statically unstable in roll";
+    w << "the transverse metacentric height GM " << h.gm_t
+      << " m is negative: the ship is statically unstable in roll";
     h.warnings.push_back(w.str());
   }
   if (std::abs(h.mass - h.displacement_mass) > kMassMismatchWarning * h.displacement_mass) {
     std::ostringstream w;
     w << "mass " << h.mass << " kg differs from the displacement " << h.displacement_mass << " kg by "
-      << 100.0 * (h.mass / h.displacement_mass - 1.0) << " % (more than " << 100.0 * kMassMismatchWarning << " %)";
+      << 100.0 * (h.mass / h.displacement_mass - 1.0) << " % (more than " << 100.0 * kMassMismatchWarning
+      << " %)";
     h.warnings.push_back(w.str());
   }
   if (std::abs(h.lcb) > kLcgMismatchWarning * hull.lpp()) {

@@ -12,24 +12,24 @@ namespace seasweep::engine {
 // Positions along the ship are in the program frame (x aft) measured from the origin, which
 // lies in the waterplane vertically below (or above) the CG. Heights are above the waterline.
 struct Hydrostatics {
-  double origin_from_fp = 0.0;     // m: x of the origin aft of the FP (= LCG)
-  double volume = 0.0;             // m^3
-  double displacement_mass = 0.0;  // kg, rho * volume
-  double lcb = 0.0;                // m
-  double zb = 0.0;                 // m, centre of buoyancy above the waterline (negative)
-  double keel_z = 0.0;             // m, the deepest offset point
-  double draft = 0.0;              // m, -keel_z
-  double kb = 0.0;                 // m, zb - keel_z
-  double waterplane_area = 0.0;    // m^2
-  double lcf = 0.0;                // m
-  double bm_t = 0.0, bm_l = 0.0;   // m
-  double gm_t = 0.0, gm_l = 0.0;   // m
-  double c33 = 0.0;                // N/m
-  double c35 = 0.0;                // N (= C53)
-  double c44 = 0.0, c55 = 0.0;     // N m
-  double mass = 0.0;               // kg
-  double lcg = 0.0;                // m (0: the origin is at the LCG)
-  double zg = 0.0;                 // m
+  double origin_from_fp = 0.0;        // m: x of the origin aft of the FP (= LCG)
+  double volume = 0.0;                // m^3
+  double displacement_mass = 0.0;     // kg, rho * volume
+  double lcb = 0.0;                   // m
+  double zb = 0.0;                    // m, centre of buoyancy above the waterline (negative)
+  double keel_z = 0.0;                // m, the deepest offset point
+  double draft = 0.0;                 // m, -keel_z
+  double kb = 0.0;                    // m, zb - keel_z
+  double waterplane_area = 0.0;       // m^2
+  double lcf = 0.0;                   // m
+  double bm_t = 0.0, bm_l = 0.0;      // m
+  double gm_t = 0.0, gm_l = 0.0;      // m
+  double c33 = 0.0;                   // N/m
+  double c35 = 0.0;                   // N (= C53)
+  double c44 = 0.0, c55 = 0.0;        // N m
+  double mass = 0.0;                  // kg
+  double lcg = 0.0;                   // m (0: the origin is at the LCG)
+  double zg = 0.0;                    // m
   std::vector<std::string> warnings;  // mass/displacement, LCG/LCB and beam mismatches, negative GM_T
 };
 

@@ -9,9 +9,11 @@ namespace seasweep::engine {
 namespace {
 
 MassProperties from_whole_ship(const WholeShipMass& w, double lcb_from_fp, RadiiOfGyrationAxis axis) {
-  if (!(w.mass > 0.0) || !std::isfinite(w.mass)) throw ModelError("mass", "total mass must be positive, found " + std::to_string(w.mass));
+  if (!(w.mass > 0.0) || !std::isfinite(w.mass))
+    throw ModelError("mass", "total mass must be positive, found " + std::to_string(w.mass));
   for (double r : {w.roll_radius, w.pitch_radius, w.yaw_radius}) {
-    if (!(r >= 0.0) || !std::isfinite(r)) throw ModelError("radius of gyration", "must be a non-negative number, found " + std::to_string(r));
+    if (!(r >= 0.0) || !std::isfinite(r))
+      throw ModelError("radius of gyration", "must be a non-negative number, found " + std::to_string(r));
   }
   MassProperties p;
   p.mass = w.mass;
@@ -23,8 +25,10 @@ MassProperties from_whole_ship(const WholeShipMass& w, double lcb_from_fp, Radii
     // The radii are about the axes through the origin; about the CG they are sqrt(k^2 - zG^2).
     for (double r : {w.roll_radius, w.pitch_radius}) {
       if (r < std::abs(w.zg)) {
-        throw ModelError("radius of gyration", "about the origin (model radii_of_gyration_axis = \"origin\") it must be at least |ZG| = " +
-                                                   std::to_string(std::abs(w.zg)) + ", found " + std::to_string(r));
+        throw ModelError(
+            "radius of gyration",
+            "about the origin (model radii_of_gyration_axis = \"origin\") it must be at least |ZG| = " +
+                std::to_string(std::abs(w.zg)) + ", found " + std::to_string(r));
       }
     }
     p.i44 = w.mass * w.roll_radius * w.roll_radius;
@@ -48,18 +52,22 @@ MassProperties from_sections(const std::vector<SectionMass>& sections) {
   for (std::size_t i = 0; i < sections.size(); ++i) {
     const SectionMass& s = sections[i];
     const std::string which = "mass point " + std::to_string(i + 1);
-    if (!(s.mass >= 0.0) || !std::isfinite(s.mass)) throw ModelError("sectional mass", which + " must be non-negative, found " + std::to_string(s.mass));
-    if (!(s.roll_radius >= 0.0) || !(s.yaw_radius >= 0.0)) throw ModelError("sectional radius of gyration", which + " must be non-negative");
+    if (!(s.mass >= 0.0) || !std::isfinite(s.mass))
+      throw ModelError("sectional mass", which + " must be non-negative, found " + std::to_string(s.mass));
+    if (!(s.roll_radius >= 0.0) || !(s.yaw_radius >= 0.0))
+      throw ModelError("sectional radius of gyration", which + " must be non-negative");
     if (s.yaw_radius > s.roll_radius) {
-      throw ModelError("sectional radius of gyration", which + ": the yaw radius " + std::to_string(s.yaw_radius) +
-                                                         " exceeds the roll radius " + std::to_string(s.roll_radius) +
-                                                         "; for mass in the station plane r_roll^2 = <y^2> + <z^2> >= r_yaw^2 = <y^2>");
+      throw ModelError("sectional radius of gyration",
+                       which + ": the yaw radius " + std::to_string(s.yaw_radius) +
+                           " exceeds the roll radius " + std::to_string(s.roll_radius) +
+                           "; for mass in the station plane r_roll^2 = <y^2> + <z^2> >= r_yaw^2 = <y^2>");
     }
     p.mass += s.mass;
     mx += s.mass * s.x_from_fp;
     mz += s.mass * s.z;
   }
-  if (!(p.mass > 0.0)) throw ModelError("sectional mass", "the total of the sectional masses must be positive");
+  if (!(p.mass > 0.0))
+    throw ModelError("sectional mass", "the total of the sectional masses must be positive");
   p.lcg_from_fp = mx / p.mass;
   p.zg = mz / p.mass;
   for (const SectionMass& s : sections) {

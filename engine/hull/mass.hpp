@@ -11,12 +11,12 @@ namespace seasweep::engine {
 // Data Card Set 9: the ship as a whole. Radii of gyration are about the ship's own CG
 // (docs/conventions.md), or about the origin with ModelOptions::radii_of_gyration_axis.
 struct WholeShipMass {
-  double mass = 0.0;            // kg
-  double roll_radius = 0.0;     // m, kxx about the CG
-  double pitch_radius = 0.0;    // m, kyy
-  double yaw_radius = 0.0;      // m, kzz
-  double product_xz = 0.0;      // kg m^2, I46 = integral of x z dm
-  double zg = 0.0;              // m, CG height above the waterline (negative below)
+  double mass = 0.0;                  // kg
+  double roll_radius = 0.0;           // m, kxx about the CG
+  double pitch_radius = 0.0;          // m, kyy
+  double yaw_radius = 0.0;            // m, kzz
+  double product_xz = 0.0;            // kg m^2, I46 = integral of x z dm
+  double zg = 0.0;                    // m, CG height above the waterline (negative below)
   std::optional<double> lcg_from_fp;  // m; SMP's Set 9 has none: then LCG = LCB (equilibrium)
   friend bool operator==(const WholeShipMass&, const WholeShipMass&) = default;
 };

@@ -37,18 +37,25 @@ HalfContour closed_polygon(const HalfContour& c, SectionKind kind) {
 }  // namespace
 
 SectionKind classify_contour(const HalfContour& contour) {
-  if (!contour.empty() && std::abs(contour.front().z) <= kOnLineTolerance && contour.front().y > kOnLineTolerance) {
+  if (!contour.empty() && std::abs(contour.front().z) <= kOnLineTolerance &&
+      contour.front().y > kOnLineTolerance) {
     return SectionKind::surface_piercing;
   }
   return SectionKind::submerged;
 }
 
 void validate_contour(const HalfContour& c, SectionKind kind) {
-  if (c.size() < 2) throw ModelError("offsets", "a section needs at least 2 offset points, found " + std::to_string(c.size()));
+  if (c.size() < 2)
+    throw ModelError("offsets",
+                     "a section needs at least 2 offset points, found " + std::to_string(c.size()));
   for (std::size_t i = 0; i < c.size(); ++i) {
-    if (!std::isfinite(c[i].y) || !std::isfinite(c[i].z)) throw ModelError("offsets", point_text(c, i) + " is not finite");
-    if (c[i].y < -kOnLineTolerance) throw ModelError("offsets", point_text(c, i) + " has y < 0; offsets are the starboard half (y >= 0)");
-    if (c[i].z > kOnLineTolerance) throw ModelError("offsets", point_text(c, i) + " has z > 0; offsets lie at or below the waterline (z <= 0)");
+    if (!std::isfinite(c[i].y) || !std::isfinite(c[i].z))
+      throw ModelError("offsets", point_text(c, i) + " is not finite");
+    if (c[i].y < -kOnLineTolerance)
+      throw ModelError("offsets", point_text(c, i) + " has y < 0; offsets are the starboard half (y >= 0)");
+    if (c[i].z > kOnLineTolerance)
+      throw ModelError("offsets",
+                       point_text(c, i) + " has z > 0; offsets lie at or below the waterline (z <= 0)");
   }
   for (std::size_t i = 0; i + 1 < c.size(); ++i) {
     if (std::hypot(c[i + 1].y - c[i].y, c[i + 1].z - c[i].z) <= kOnLineTolerance) {
@@ -57,25 +64,40 @@ void validate_contour(const HalfContour& c, SectionKind kind) {
   }
   const std::size_t last = c.size() - 1;
   if (std::abs(c[last].y) > kOnLineTolerance) {
-    throw ModelError("offsets", point_text(c, last) + " must lie on the centreplane (y = 0): the contour ends at the keel");
+    throw ModelError("offsets", point_text(c, last) +
+                                    " must lie on the centreplane (y = 0): the contour ends at the keel");
   }
   if (kind == SectionKind::surface_piercing) {
     if (std::abs(c[0].z) > kOnLineTolerance || c[0].y <= kOnLineTolerance) {
-      throw ModelError("offsets", point_text(c, 0) + " must be the waterline point (y > 0, z = 0) of a surface-piercing section");
+      throw ModelError(
+          "offsets",
+          point_text(c, 0) + " must be the waterline point (y > 0, z = 0) of a surface-piercing section");
     }
-    if (c[last].z >= -kOnLineTolerance) throw ModelError("offsets", point_text(c, last) + " must lie below the waterline");
+    if (c[last].z >= -kOnLineTolerance)
+      throw ModelError("offsets", point_text(c, last) + " must lie below the waterline");
     for (std::size_t i = 0; i + 1 < c.size(); ++i) {
       if (c[i + 1].z > c[i].z + kOnLineTolerance) {
-        throw ModelError("offsets", point_text(c, i + 1) + " rises above the previous point; a surface-piercing contour runs "
-                                    "from the waterline down to the keel with y single-valued in z (manual Appendix B.2)");
+        throw ModelError(
+            "offsets",
+            point_text(c, i + 1) +
+                " rises above the previous point; a surface-piercing contour runs "
+                "from the waterline down to the keel with y single-valued in z (manual Appendix B.2)");
       }
     }
   } else {
     if (std::abs(c[0].y) > kOnLineTolerance) {
-      throw ModelError("offsets", point_text(c, 0) + " must lie on the centreplane (y = 0): a submerged contour starts at its top");
+      throw ModelError(
+          "offsets",
+          point_text(c, 0) + " must lie on the centreplane (y = 0): a submerged contour starts at its top");
     }
-    if (c[0].z >= -kOnLineTolerance) throw ModelError("offsets", point_text(c, 0) + " must lie below the waterline (z < 0) for a submerged section");
-    if (c[last].z >= c[0].z) throw ModelError("offsets", point_text(c, last) + " must lie below the first point: a submerged contour runs from its top to its bottom");
+    if (c[0].z >= -kOnLineTolerance)
+      throw ModelError("offsets",
+                       point_text(c, 0) + " must lie below the waterline (z < 0) for a submerged section");
+    if (c[last].z >= c[0].z)
+      throw ModelError(
+          "offsets",
+          point_text(c, last) +
+              " must lie below the first point: a submerged contour runs from its top to its bottom");
   }
   const HalfContour p = closed_polygon(c, kind);
   const std::size_t n = p.size();
@@ -83,8 +105,8 @@ void validate_contour(const HalfContour& c, SectionKind kind) {
     for (std::size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
       if (segments_cross(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n])) {
-        throw ModelError("offsets", "the contour crosses itself between " + point_text(c, std::min(i, last)) + " and " +
-                                        point_text(c, std::min(j, last)));
+        throw ModelError("offsets", "the contour crosses itself between " + point_text(c, std::min(i, last)) +
+                                        " and " + point_text(c, std::min(j, last)));
       }
     }
   }

@@ -208,8 +208,8 @@ std::vector<PointPressure> hull_pressures(const StripModel& model, const Hull& h
     p.incident =
         rho * g * std::exp(wave.wavenumber * pt.z) * std::exp(cd(0.0, -(wave.kx * pt.x + wave.ky * pt.y)));
     p.hydrostatic = -rho * g * (eta(2) + pt.y * eta(3) - pt.x * eta(4));
-    // docs/theory/pressure.md §2.2: p_k = -rho [(i w p_k + W p_k') phi0_J + W p_k d(phi0_J)/dx], phi0 = i w psi,
-    // p5 = -x - W/(i w), p6 = x + W/(i w).
+    // docs/theory/pressure.md §2.2: p_k = -rho [(i w p_k + W p_k') phi0_J + W p_k d(phi0_J)/dx], phi0 = i w
+    // psi, p5 = -x - W/(i w), p6 = x + W/(i w).
     const auto mode = [&](cd pk, double dpk, cd psi, cd dpsi) {
       return -rho * ((iw * pk + inflow * dpk) * iw * psi + inflow * pk * iw * dpsi);
     };

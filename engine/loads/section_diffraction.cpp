@@ -31,7 +31,8 @@ std::vector<cd> diffraction_potential(const HalfContour& contour, SectionKind ki
     return static_cast<std::size_t>(j) < nh ? s.panels[static_cast<std::size_t>(j)]
                                             : s.lid[static_cast<std::size_t>(j) - nh];
   };
-  // docs/theory/frank-close-fit.md §4: normal-velocity influence of the symmetric and antisymmetric source pairs.
+  // docs/theory/frank-close-fit.md §4: normal-velocity influence of the symmetric and antisymmetric source
+  // pairs.
   Eigen::MatrixXcd a_sym(n, n), a_anti(n, n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const Panel& field = panel(i);
@@ -48,7 +49,8 @@ std::vector<cd> diffraction_potential(const HalfContour& contour, SectionKind ki
     }
   }
   // docs/theory/pressure.md §2.3: the even part cos(k_y y) and the odd part -i sin(k_y y) of phi_I, each with
-  // -d phi_I / dn on the hull midpoints and zero normal velocity on the lid (docs/theory/frank-close-fit.md §6).
+  // -d phi_I / dn on the hull midpoints and zero normal velocity on the lid
+  // (docs/theory/frank-close-fit.md §6).
   const double k = wave.wavenumber, ky = wave.ky;
   const cd amplitude(0.0, gravity / wave.wave_frequency);  // i g / omega_0
   Eigen::VectorXcd rhs_even = Eigen::VectorXcd::Zero(n), rhs_odd = Eigen::VectorXcd::Zero(n);

@@ -1,7 +1,7 @@
 #pragma once
-// The 2-D diffraction potential of one section (docs/theory/pressure.md §2.3, option 2): the close-fit system of
-// the section re-assembled from the public engine/section API and solved with the incident wave's
-// normal velocity as right-hand side, at the encounter frequency (K = omega_e^2 / g, as STF).
+// The 2-D diffraction potential of one section (docs/theory/pressure.md §2.3, option 2): the close-fit system
+// of the section re-assembled from the public engine/section API and solved with the incident wave's normal
+// velocity as right-hand side, at the encounter frequency (K = omega_e^2 / g, as STF).
 #include <complex>
 #include <vector>
 

@@ -14,7 +14,8 @@ std::vector<SectionalExcitation> sectional_excitation(const SectionTable& table,
   out.reserve(sections.size());
   for (std::size_t s = 0; s < sections.size(); ++s) {
     const SectionState& st = sections[s];
-    out.push_back(sectional_wave_force({{}, &table.panels(s), &st.psi_sway, &st.psi_heave, &st.psi_roll}, wave, density, gravity));
+    out.push_back(sectional_wave_force({{}, &table.panels(s), &st.psi_sway, &st.psi_heave, &st.psi_roll},
+                                       wave, density, gravity));
   }
   return out;
 }

@@ -39,10 +39,10 @@ struct StripTerms {
   cd d2, d3, d4;      // D_J at x = 0 (times exp(-i k_x x))
   cd e2, e3, e4;      // f^FK_J + D_J at x = 0
   WavePhaseIntegrals phase;  // int xi^n exp(-i k_x xi) dxi over the strip, once per wavelength (issue #17)
-  Linear restoring3;  // -f^S_3 = rho g B (eta3 - xi eta5)
-  cd restoring4;      // -f^S_4 from the buoyancy: rho g (B^3/12 + A z_b) eta4
-  cd restoring5;      // buoyancy part of -f^S_5,extra: rho g A z_b eta5
-  cd viscous4;        // + i omega b44v(strip) eta4: minus the viscous roll moment
+  Linear restoring3;         // -f^S_3 = rho g B (eta3 - xi eta5)
+  cd restoring4;             // -f^S_4 from the buoyancy: rho g (B^3/12 + A z_b) eta4
+  cd restoring5;             // buoyancy part of -f^S_5,extra: rho g A z_b eta5
+  cd viscous4;               // + i omega b44v(strip) eta4: minus the viscous roll moment
 };
 
 struct Context {
@@ -52,8 +52,9 @@ struct Context {
   std::vector<StripTerms> strips;
   cd iw;
   double kx = 0.0;
-  double diffraction_speed = 1.0;  // 1: STF's diffraction speed terms, 0: none (ModelOptions::diffraction_speed_terms)
-  double volume_term = 0.0;        // 1: C55 has rho g V zB - M g zG (ModelOptions)
+  double diffraction_speed =
+      1.0;  // 1: STF's diffraction speed terms, 0: none (ModelOptions::diffraction_speed_terms)
+  double volume_term = 0.0;  // 1: C55 has rho g V zB - M g zG (ModelOptions)
   // Prefix sums over the strips 0..s of strip_share at x0 = 0 and of its x0-derivative.
   std::vector<LoadVector> sum_constant, sum_slope;
 };
@@ -63,7 +64,8 @@ struct Context {
 // linear in the levers' coefficients, and the levers at a cut x0 are {x0, -1} and {-x0, 1}: so the
 // share is share({0, -1}, {0, 1}, 1) + x0 share({1, 0}, {-1, 0}, 0), and the strips' sums are prefix
 // sums, one pass over the strips per wavelength instead of one per cut (issue #17).
-LoadVector strip_share(const Context& c, const StripTerms& t, const Lever& bending5, const Lever& bending6, double constant) {
+LoadVector strip_share(const Context& c, const StripTerms& t, const Lever& bending5, const Lever& bending6,
+                       double constant) {
   const double inflow = c.state.speed;  // W_x = +V in the program frame (docs/theory/strip-theory.md §1)
   const cd iw = c.iw;
   const Lever shear{constant, 0.0};
@@ -71,8 +73,8 @@ LoadVector strip_share(const Context& c, const StripTerms& t, const Lever& bendi
   const auto phase = [&](const Lever& l) { return l.c0 * e.e0 + l.c1 * e.e1; };  // int l exp(-i k_x xi)
   LoadVector v = LoadVector::Zero();
   // STF70 eqs. 65-66, 70-74: vertical shear and bending from the heave force density.
-  v(kVerticalShear) = -iw * lever_integral(shear, t.g3, t.span) + lever_integral(shear, t.restoring3, t.span) -
-                      t.e3 * phase(shear);
+  v(kVerticalShear) = -iw * lever_integral(shear, t.g3, t.span) +
+                      lever_integral(shear, t.restoring3, t.span) - t.e3 * phase(shear);
   v(kVerticalBending) =
       -iw * lever_integral(bending5, t.g3, t.span) + lever_integral(bending5, t.restoring3, t.span) -
       t.e3 * phase(bending5) +
@@ -96,7 +98,8 @@ LoadVector strip_share(const Context& c, const StripTerms& t, const Lever& bendi
 // moments about (x0, 0, 0) (docs/theory/sea-loads.md §4, boxed):
 //   V = int l [inertia - i w G - f^S - f^FK - D] + W int l' Q - W l(x0) Q(x0) - S l(x_T) Q_T(x_T),
 // Q = G + D / (i w) (G alone in the first two speed terms for DiffractionSpeedTerms::none,
-// docs/theory/sea-loads.md §9). The cut-end term is taken at an interior cut; the transom term where the equations of motion have it and it lies forward of the cut (at the cut it is the cut-end term).
+// docs/theory/sea-loads.md §9). The cut-end term is taken at an interior cut; the transom term where the
+// equations of motion have it and it lies forward of the cut (at the cut it is the cut-end term).
 LoadVector forward_part(const Context& c, std::size_t last, double x0, bool whole_ship) {
   const Vector6cd& eta = c.state.eta;
   const double omega = c.state.wave.encounter_frequency, w2 = omega * omega, g = c.model.gravity;
@@ -125,15 +128,16 @@ LoadVector forward_part(const Context& c, std::size_t last, double x0, bool whol
   const auto& ts = c.model.transom_strip;
   if (!whole_ship) {
     // STF70 eqs. 73-74: (U / i omega) h_j at xi = x, with Q at the cut interpolated linearly between the
-    // stations of the two strips that meet there (docs/theory/sea-loads.md §7); each strip's explicit xi-dependence
-    // (the p_k factors and the wave phase) is evaluated at the cut. A cut at the transom takes the
-    // transom strip's own value, as the equations of motion do.
+    // stations of the two strips that meet there (docs/theory/sea-loads.md §7); each strip's explicit
+    // xi-dependence (the p_k factors and the wave phase) is evaluated at the cut. A cut at the transom takes
+    // the transom strip's own value, as the equations of motion do.
     if (ts && *ts == last) {
       end_term(momentum(last, x0, c.diffraction_speed), x0, inflow);
     } else {
       const double xa = c.strips[last].station_x, xb = c.strips[last + 1].station_x;
       const double w = (x0 - xa) / (xb - xa);
-      const Momentum a = momentum(last, x0, c.diffraction_speed), b = momentum(last + 1, x0, c.diffraction_speed);
+      const Momentum a = momentum(last, x0, c.diffraction_speed),
+                     b = momentum(last + 1, x0, c.diffraction_speed);
       end_term({(1.0 - w) * a.q2 + w * b.q2, (1.0 - w) * a.q3 + w * b.q3, (1.0 - w) * a.q4 + w * b.q4}, x0,
                inflow);
     }
@@ -151,8 +155,8 @@ LoadVector forward_part(const Context& c, std::size_t last, double x0, bool whol
     const cd u2 = -w2 * (eta(1) + xi * eta(5) - z * eta(3));
     const cd u3 = -w2 * (eta(2) - xi * eta(4));
     v(kVerticalShear) += m.mass * u3;
-    v(kVerticalBending) += bending5.at(xi) * m.mass * u3 -
-                           w2 * m.mass * (rr2 - ry2) * eta(4) - c.volume_term * m.mass * g * z * eta(4);
+    v(kVerticalBending) += bending5.at(xi) * m.mass * u3 - w2 * m.mass * (rr2 - ry2) * eta(4) -
+                           c.volume_term * m.mass * g * z * eta(4);
     v(kHorizontalShear) += m.mass * u2;
     v(kTorsion) += -z * m.mass * u2 - w2 * m.mass * rr2 * eta(3) - m.mass * g * z * eta(3);
     v(kHorizontalBending) += bending6.at(xi) * m.mass * u2 - w2 * m.mass * ry2 * eta(5);
@@ -205,7 +209,8 @@ SectionalLoads sectional_loads(const StripModel& model, const Hull& hull, const 
   std::vector<SectionalExcitation> computed;
   if (state.excitation.sections.size() != ns)
     computed = sectional_excitation(table, state.sections, state.wave, model.density, model.gravity);
-  const std::vector<SectionalExcitation>& excitation = computed.empty() ? state.excitation.sections : computed;
+  const std::vector<SectionalExcitation>& excitation =
+      computed.empty() ? state.excitation.sections : computed;
   // Viscous roll damping per strip; a total without a split (SMP's option 2) is spread by length.
   std::vector<double> viscous = state.viscous_roll_damping_per_strip;
   if (viscous.size() != ns) {

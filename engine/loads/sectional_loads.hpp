@@ -27,7 +27,8 @@ enum LoadComponent : int {
 };
 
 // Above this |omega_0 / omega_e| the diffraction speed terms multiply the sectional diffraction force
-// by more than 2 (docs/theory/sea-loads.md §9): the loads get a warning (following and quartering seas at speed).
+// by more than 2 (docs/theory/sea-loads.md §9): the loads get a warning (following and quartering seas at
+// speed).
 inline constexpr double kDiffractionSpeedFactorWarning = 2.0;
 
 // |omega_0 / omega_e| = |1 - W k_x / omega_e|: the factor the STF speed terms give the wave-phase part of

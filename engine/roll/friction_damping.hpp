@@ -21,7 +21,8 @@ double kato_friction_radius(const FrictionParticulars& p);
 
 // Kato's skin-friction coefficient of rolling: C_f = 1.328 Rn^-1/2 (laminar, MOD = 1) plus
 // 0.014 Rn^-0.114 (turbulent, MOD = 2), with Rn = 0.512 r_f^2 phi_a^2 omega / nu
-// (docs/theory/roll-damping.md §4; the 0.014 is fixed by the identity with Ikeda's form, docs/theory/roll-damping.md).
+// (docs/theory/roll-damping.md §4; the 0.014 is fixed by the identity with Ikeda's form,
+// docs/theory/roll-damping.md).
 double kato_friction_coefficient(double radius, double omega, double amplitude, double viscosity,
                                  FlowRegime flow);
 

@@ -6,22 +6,22 @@
 namespace seasweep::engine {
 
 enum class RollDampingModel {
-  none,          // potential damping only
-  smp_option1,   // IDAMP = 1: friction (Kato), eddy making (Tanaka), bilge keels (Kato)
-  smp_option2,   // IDAMP = 2: user totals B2, B3 per Froude number (Set 32)
-  ikeda,         // Ikeda's component method (TOML only)
+  none,         // potential damping only
+  smp_option1,  // IDAMP = 1: friction (Kato), eddy making (Tanaka), bilge keels (Kato)
+  smp_option2,  // IDAMP = 2: user totals B2, B3 per Froude number (Set 32)
+  ikeda,        // Ikeda's component method (TOML only)
 };
 
 enum class FlowRegime { laminar, turbulent };  // Set 24 MOD = 1, 2
 
 // Set 28, one row per interior station (Figure 8 of the manual).
 struct BilgeKeelSection {
-  double deadrise = 0.0;             // m, RFD
-  double length_on_section = 0.0;    // m, DELTAD (0: no keel at this station)
-  double distance_to_cg_axis = 0.0;  // m, RKCD
+  double deadrise = 0.0;                   // m, RFD
+  double length_on_section = 0.0;          // m, DELTAD (0: no keel at this station)
+  double distance_to_cg_axis = 0.0;        // m, RKCD
   double root_girth_from_waterline = 0.0;  // m, SD
-  double cos_angle = 1.0;            // COSPHD
-  double angle = 1.0;                // rad, PHID
+  double cos_angle = 1.0;                  // COSPHD
+  double angle = 1.0;                      // rad, PHID
   friend bool operator==(const BilgeKeelSection&, const BilgeKeelSection&) = default;
 };
 
@@ -34,7 +34,7 @@ struct RollDampingPair {
 
 struct RollDampingInput {
   RollDampingModel model = RollDampingModel::none;  // TOML default; a deck always sets IDAMP
-  int option2_method = 0;  // IPRCNT: 1 user percentages (Set 33), 2 percentages from Option 1
+  int option2_method = 0;                  // IPRCNT: 1 user percentages (Set 33), 2 percentages from Option 1
   double kinematic_viscosity = 1.1892e-6;  // m^2/s (VNY), seawater at 15 degC (ITTC 7.5-02-01-03)
   double submerged_length = 0.0;           // m (AMODL), for the Reynolds number
   FlowRegime flow = FlowRegime::turbulent;  // MOD

@@ -19,7 +19,7 @@ struct RootResult {
   double fx = 0.0;  // f(x), the computed maximum there
   int evaluations = 0;
   bool converged = false;
-  bool above_bound = false;  // g(upper) > 0: the fixed point lies above the bound
+  bool above_bound = false;   // g(upper) > 0: the fixed point lies above the bound
   double lo = 0.0, hi = 0.0;  // the last bracket
 };
 
@@ -31,7 +31,8 @@ struct RootResult {
 // closes it, with every evaluation of the budget. Every call of f leaves the states solved at its
 // argument, and the solver returns right after the evaluation that converged: the last call is
 // at the returned root.
-RootResult fixed_point(const std::function<double(double)>& f, double x0, double upper, double tolerance, int max_evaluations) {
+RootResult fixed_point(const std::function<double(double)>& f, double x0, double upper, double tolerance,
+                       int max_evaluations) {
   RootResult r;
   auto g = [&](double x) {
     ++r.evaluations;
@@ -89,12 +90,13 @@ RootResult fixed_point(const std::function<double(double)>& f, double x0, double
 std::string failure(const RootResult& root, const RollIterationOptions& options) {
   if (root.above_bound) {
     return "the roll amplitude exceeds " + degrees(options.upper_bound) +
-           ", the bound of validity of the damping models (kMaxRollAmplitudeRad): linearised there, the computed maximum is " +
+           ", the bound of validity of the damping models (kMaxRollAmplitudeRad): linearised there, the "
+           "computed maximum is " +
            degrees(root.fx);
   }
-  return "did not converge in " + std::to_string(root.evaluations) + " evaluations: bracket [" + degrees(root.lo) + ", " +
-         degrees(root.hi) + "], last estimate " + degrees(root.x) + ", computed maximum " + degrees(root.fx) + " (tolerance " +
-         degrees(options.tolerance) + ")";
+  return "did not converge in " + std::to_string(root.evaluations) + " evaluations: bracket [" +
+         degrees(root.lo) + ", " + degrees(root.hi) + "], last estimate " + degrees(root.x) +
+         ", computed maximum " + degrees(root.fx) + " (tolerance " + degrees(options.tolerance) + ")";
 }
 
 }  // namespace
@@ -117,8 +119,9 @@ double refined_maximum(const std::vector<double>& x, const std::vector<double>& 
   return std::max(best, peak);
 }
 
-RollIterationRecord iterate_roll(std::vector<WavelengthState>& states, const ViscousRollDampingModel* damping, double wave_slope,
-                                 std::size_t froude_index, const RollIterationOptions& options, std::vector<std::string>& warnings) {
+RollIterationRecord iterate_roll(std::vector<WavelengthState>& states, const ViscousRollDampingModel* damping,
+                                 double wave_slope, std::size_t froude_index,
+                                 const RollIterationOptions& options, std::vector<std::string>& warnings) {
   RollIterationRecord record;
   std::vector<double> x, amplitude(states.size(), std::nan(""));
   // The peak is refined over the wave frequency, which is monotonic in the wavelength; the signed
@@ -130,7 +133,8 @@ RollIterationRecord iterate_roll(std::vector<WavelengthState>& states, const Vis
       solve_lateral(s, 0.0);
       return;
     }
-    const ViscousRollDamping d = damping->evaluate({s.speed, std::abs(s.wave.encounter_frequency), phi, froude_index});
+    const ViscousRollDamping d =
+        damping->evaluate({s.speed, std::abs(s.wave.encounter_frequency), phi, froude_index});
     solve_lateral(s, d.total);
     s.viscous_roll_damping_per_strip = d.per_strip;
   };
@@ -158,7 +162,8 @@ RollIterationRecord iterate_roll(std::vector<WavelengthState>& states, const Vis
       }
       return refined_maximum(x, amplitude, at);
     };
-    const RootResult root = fixed_point(f, start, options.upper_bound, options.tolerance, options.max_iterations);
+    const RootResult root =
+        fixed_point(f, start, options.upper_bound, options.tolerance, options.max_iterations);
     record.iterations = root.evaluations;
     record.converged = root.converged;
     record.max_roll_amplitude = root.fx;
@@ -174,7 +179,8 @@ RollIterationRecord iterate_roll(std::vector<WavelengthState>& states, const Vis
       damp(states[w], phi);
       return roll_amplitude(states[w], wave_slope);
     };
-    const RootResult root = fixed_point(f, start, options.upper_bound, options.tolerance, options.max_iterations);
+    const RootResult root =
+        fixed_point(f, start, options.upper_bound, options.tolerance, options.max_iterations);
     amplitude[w] = roll_amplitude(states[w], wave_slope);
     record.iterations = std::max(record.iterations, root.evaluations);
     if (!root.converged) {

@@ -83,9 +83,9 @@ void validate(double density, double gravity, const CloseFitOptions& options) {
 // through mmap and page faults, which cost a third of the solve time (measured with time -v).
 struct Workspace {
   Eigen::MatrixXcd a_sym, a_anti, p_sym, p_anti;
-  std::vector<WaveEnd> ends;                          // CloseFitSection: per vertex
+  std::vector<WaveEnd> ends;                           // CloseFitSection: per vertex
   std::vector<SourceIntegral> row_direct, row_mirror;  // CloseFitSection: per panel
-  std::vector<std::complex<double>> vertex_factor;    // CloseFitSection: e^{K zeta - i K eta} per vertex
+  std::vector<std::complex<double>> vertex_factor;     // CloseFitSection: e^{K zeta - i K eta} per vertex
   // CloseFitSection, per panel and sigma = -1, +1: 1/c_w and exponential_segment(c_w, l).
   std::vector<std::array<std::complex<double>, 2>> inv_c_w, segment;
 };
@@ -300,11 +300,13 @@ CloseFitSection::CloseFitSection(const HalfContour& contour, SectionKind kind, d
   hull_ = hull_panels(contour, kind, effective_panels_per_segment(contour, options), options.spacing);
   if (options.irregular == IrregularFrequencyMode::lid && kind == SectionKind::surface_piercing &&
       options.lid.depth <= 0.0 && options.lid.omega_max <= 0.0) {
-    throw ModelError("lid.omega_max", "a section solver for all frequencies needs lid.omega_max > 0 or lid.depth > 0");
+    throw ModelError("lid.omega_max",
+                     "a section solver for all frequencies needs lid.omega_max > 0 or lid.depth > 0");
   }
-  lid_depth_ = lid_depth_for(kind, particulars, options.lid.omega_max > 0.0 ? options.lid.omega_max : 1.0, gravity,
-                             options);
-  if (lid_depth_ > 0.0) lid_ = lid_panels(contour, lid_depth_, lid_panel_count(hull_, contour, lid_depth_, options.lid));
+  lid_depth_ = lid_depth_for(kind, particulars, options.lid.omega_max > 0.0 ? options.lid.omega_max : 1.0,
+                             gravity, options);
+  if (lid_depth_ > 0.0)
+    lid_ = lid_panels(contour, lid_depth_, lid_panel_count(hull_, contour, lid_depth_, options.lid));
 
   const std::size_t nh = hull_.size();
   const std::size_t n = nh + lid_.size();
@@ -327,10 +329,12 @@ CloseFitSection::CloseFitSection(const HalfContour& contour, SectionKind kind, d
     extra_mirrored_.push_back(make_field(mirror(x)));
   }
 
-  // Rankine part ln r1 - ln r3 of every panel pair (docs/theory/frank-close-fit.md §4), the same for all frequencies.
+  // Rankine part ln r1 - ln r3 of every panel pair (docs/theory/frank-close-fit.md §4), the same for all
+  // frequencies.
   const Eigen::Index ni = static_cast<Eigen::Index>(n);
   rankine_a_sym_.resize(ni, ni), rankine_a_anti_.resize(ni, ni);
-  rankine_p_sym_.resize(static_cast<Eigen::Index>(nh), ni), rankine_p_anti_.resize(static_cast<Eigen::Index>(nh), ni);
+  rankine_p_sym_.resize(static_cast<Eigen::Index>(nh), ni),
+      rankine_p_anti_.resize(static_cast<Eigen::Index>(nh), ni);
   const auto rankine = [](const Panel& source, Point2 p, bool self) {
     const LogIntegral direct = log_segment_integral(source, p, self);
     const LogIntegral image = log_segment_integral(source, {p.y, -p.z});
@@ -367,7 +371,8 @@ CloseFitSection::CloseFitSection(const HalfContour& contour, SectionKind kind, d
   }
 }
 
-void CloseFitSection::wave_row(const Field& field, double k, bool value_only, std::vector<SourceIntegral>& out) const {
+void CloseFitSection::wave_row(const Field& field, double k, bool value_only,
+                               std::vector<SourceIntegral>& out) const {
   Workspace& ws = workspace();
   const std::size_t nh = hull_.size();
   const std::size_t n = nh + lid_.size();
@@ -391,7 +396,8 @@ void CloseFitSection::wave_row(const Field& field, double k, bool value_only, st
     if (next_crossing < field.crossings.size() && field.crossings[next_crossing].panel == j) {
       const Crossing& c = field.crossings[next_crossing++];
       const WaveEnd ec = wave_end(k, log_k, c.w_hat, c.log_w_hat, std::exp(k * c.w_hat));
-      for (const auto& [e0, e1, sigma, length] : {std::tuple{&ea, &ec, sa, c.length0}, std::tuple{&ec, &eb, sb, c.length1}}) {
+      for (const auto& [e0, e1, sigma, length] :
+           {std::tuple{&ea, &ec, sa, c.length0}, std::tuple{&ec, &eb, sb, c.length1}}) {
         if (length <= 0.0) continue;
         const cd c_w = k * cd{p.tangent.z, -sigma * p.tangent.y};
         add_wave_piece(out[j], *e0, *e1, 1.0 / c_w, exponential_segment(c_w, length), sigma, k, value_only);

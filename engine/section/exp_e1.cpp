@@ -15,9 +15,9 @@ namespace seasweep::engine {
 namespace {
 
 // Region boundaries of docs/theory/frank-close-fit.md §3.
-// The rule of docs/theory/frank-close-fit.md §3 widened: the continued fraction needs 100-2000 iterations for |w| < 6 and near the
-// negative axis (measured), while the series loses at most e^{|w| + Re w} to cancellation, which
-// these regions keep below about 400 (relative error < 1e-13).
+// The rule of docs/theory/frank-close-fit.md §3 widened: the continued fraction needs 100-2000 iterations for
+// |w| < 6 and near the negative axis (measured), while the series loses at most e^{|w| + Re w} to
+// cancellation, which these regions keep below about 400 (relative error < 1e-13).
 constexpr double kSeriesRadius = 6.0;         // series everywhere inside |w| < 6
 constexpr double kQuadrantRadius = 20.0;      // series within 45 degrees of the negative axis, |w| < 20
 constexpr double kNegativeAxisRadius = 40.0;  // series within |Im w| < |Re w|/2, |w| < 40 (rule 1)
@@ -167,7 +167,7 @@ inline C inverse(C a) {
 
 struct Band {
   std::once_flag once;
-  std::vector<C> value;     // e^{w_c} E1(w_c) at the nodes, row-major in (Im, -Re)
+  std::vector<C> value;      // e^{w_c} E1(w_c) at the nodes, row-major in (Im, -Re)
   std::vector<C> minus_inv;  // -1/w_c
 };
 

@@ -41,7 +41,8 @@ std::vector<double> default_frequency_grid(double min_omega, double max_omega, i
   return geometric(lo, hi, count);
 }
 
-std::vector<double> frequency_grid_from_card21(int nfr, double omin, double omax, double lpp, double gravity) {
+std::vector<double> frequency_grid_from_card21(int nfr, double omin, double omax, double lpp,
+                                               double gravity) {
   const double scale = frequency_scale(lpp, gravity);
   const int count = nfr > 0 ? nfr : kDefaultFrequencyCount;
   if (!(omin > 0.0) && !(omax > 0.0)) return hull_frequency_grid(lpp, gravity, count);

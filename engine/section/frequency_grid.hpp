@@ -6,7 +6,8 @@
 namespace seasweep::engine {
 
 // 50 points keep the cubic Hermite interpolation in ln omega within 0.1 % of each coefficient's
-// largest value over the default range (measured 0.085 %, docs/validation-section.md §3). SMP allowed NFR <= 40.
+// largest value over the default range (measured 0.085 %, docs/validation-section.md §3). SMP allowed NFR
+// <= 40.
 inline constexpr int kDefaultFrequencyCount = 50;
 // The default range of omega' = omega sqrt(Lpp/g). The top is head seas at lambda/L = 0.2 and
 // Fn = 0.45 (omega' + Fn omega'^2 = 19.7); above it everything is held. The bottom is the
@@ -14,7 +15,8 @@ inline constexpr int kDefaultFrequencyCount = 50;
 // where the 2-D asymptotics the table extrapolates with below the grid hold to about 1 %.
 inline constexpr double kLowestNondimensionalFrequency = 0.2;
 inline constexpr double kHighestNondimensionalFrequency = 20.0;
-inline constexpr double kDefaultFrequencyMargin = 1.2;  // default_frequency_grid: omega_min/1.2 .. 1.2 omega_max
+inline constexpr double kDefaultFrequencyMargin =
+    1.2;  // default_frequency_grid: omega_min/1.2 .. 1.2 omega_max
 // default_frequency_grid: lowest frequency as a fraction of the highest when min_omega -> 0.
 inline constexpr double kLowestFrequencyFraction = 0.02;
 
@@ -25,7 +27,8 @@ std::vector<double> hull_frequency_grid(double lpp, double gravity, int count = 
 
 // A geometric grid around a given band (for the `section` command and focused tests): `count`
 // frequencies from max(min_omega / margin, kLowestFrequencyFraction * max_omega * margin) to
-// max_omega * margin (rad/s). Throws ModelError unless 0 <= min_omega < max_omega, count >= 4 and margin >= 1.
+// max_omega * margin (rad/s). Throws ModelError unless 0 <= min_omega < max_omega, count >= 4 and margin
+// >= 1.
 std::vector<double> default_frequency_grid(double min_omega, double max_omega,
                                            int count = kDefaultFrequencyCount,
                                            double margin = kDefaultFrequencyMargin);

@@ -72,7 +72,8 @@ void for_each_remainder_node(const Panel& panel, Point2 p, double k, const Gauss
     const double centre = (2.0 * m + 1.0) * half;
     for (std::size_t g = 0; g < used.nodes.size(); ++g) {
       const double arc = centre + half * used.nodes[g];
-      node(Point2{panel.start.y + arc * panel.tangent.y, panel.start.z + arc * panel.tangent.z}, half * used.weights[g]);
+      node(Point2{panel.start.y + arc * panel.tangent.y, panel.start.z + arc * panel.tangent.z},
+           half * used.weights[g]);
     }
   }
 }
@@ -207,14 +208,15 @@ WaveEnd wave_end(double k, double log_k, std::complex<double> w_hat, std::comple
 std::complex<double> exponential_segment(std::complex<double> c_w, double length) {
   const cd x = c_w * length;
   // (e^x - 1)/x: series below |x| = 1e-2, where 6 terms reach 1e-17.
-  if (std::norm(x) < 1e-4) return length * (1.0 + x * (0.5 + x * (1.0 / 6.0 + x * (1.0 / 24.0 + x * (1.0 / 120.0 + x / 720.0)))));
+  if (std::norm(x) < 1e-4)
+    return length * (1.0 + x * (0.5 + x * (1.0 / 6.0 + x * (1.0 / 24.0 + x * (1.0 / 120.0 + x / 720.0)))));
   return (std::exp(x) - 1.0) / c_w;
 }
 
 void add_wave_piece(SourceIntegral& out, const WaveEnd& e0, const WaveEnd& e1, std::complex<double> inv,
                     std::complex<double> segment, double sigma, double k, bool value_only) {
-  const cd i_f = (e1.g - e0.g) * inv;               // int F ds
-  const cd i_w = std::conj(e0.exp_w * segment);     // int e^{-conj Z} ds
+  const cd i_f = (e1.g - e0.g) * inv;            // int F ds
+  const cd i_w = std::conj(e0.exp_w * segment);  // int e^{-conj Z} ds
   out.value += cd{-2.0 * i_f.real() - 2.0 * kPi * i_w.imag(), 2.0 * kPi * i_w.real()};
   if (value_only) return;
   const cd i_d = (e1.f - e0.f) * inv;  // int (F + 1/Z) ds

@@ -30,9 +30,10 @@ struct WaveRemainder {
 };
 WaveRemainder wave_remainder(double wavenumber, Point2 field, Point2 source);
 
-// Integral over the panel of ln|p - q| ds and its gradient with respect to p (docs/theory/frank-close-fit.md §4).
-// With `principal_value` the normal component of the gradient (the +-pi jump on the panel) is
-// left out; it is used for the self term, where the jump is the 1/2 sigma of the matrix diagonal.
+// Integral over the panel of ln|p - q| ds and its gradient with respect to p
+// (docs/theory/frank-close-fit.md §4). With `principal_value` the normal component of the gradient (the +-pi
+// jump on the panel) is left out; it is used for the self term, where the jump is the 1/2 sigma of the matrix
+// diagonal.
 struct LogIntegral {
   double value = 0.0;
   double dy = 0.0;
@@ -63,7 +64,8 @@ std::complex<double> far_field_integral(const Panel& panel, double wavenumber, d
 // Along a straight piece of source panel on which sgn(y - eta) = sigma is constant,
 // w = -Z = -V + iX is linear in arc length with dw/ds = c_w = K (t_z - i sigma t_y), |c_w| = K, and
 // with g(w) = e^w E1(w) + ln w + gamma (g' = e^w E1(w), exp_e1_parts):
-//   int F ds = [g]/c_w,  int (F + 1/Z) ds = [F]/c_w,  int e^{-conj Z} ds = conj(e^{w0} L (e^{c_w L} - 1)/(c_w L)).
+//   int F ds = [g]/c_w,  int (F + 1/Z) ds = [F]/c_w,  int e^{-conj Z} ds = conj(e^{w0} L (e^{c_w L} - 1)/(c_w
+//   L)).
 // A panel that crosses the vertical through the field point is split there (X = 0, the cut from above).
 
 // F = e^w E1(w), g and e^w at one end of a piece (w = -Z).
@@ -88,7 +90,8 @@ void add_wave_piece(SourceIntegral& out, const WaveEnd& e0, const WaveEnd& e1, s
 // Integral over one source panel of G ds and its gradient, exactly: ln r1 - ln r3 analytic
 // (log_segment_integral), the wave part in Frank's closed form. Same conventions as
 // source_panel_integral (which it replaces in CloseFitMethod::fast), self_term likewise.
-SourceIntegral exact_panel_integral(const Panel& panel, Point2 field, double wavenumber, bool self_term = false);
+SourceIntegral exact_panel_integral(const Panel& panel, Point2 field, double wavenumber,
+                                    bool self_term = false);
 std::complex<double> exact_panel_potential(const Panel& panel, Point2 field, double wavenumber);
 
 }  // namespace seasweep::engine

@@ -13,7 +13,8 @@ enum class IrregularFrequencyMode {
 };
 
 // n-th irregular wavenumber K_n = omega_n^2/g of a rectangle of beam B and draft T:
-// K_n = (n pi / B) coth(n pi T / B). Odd n spoil heave, even n sway and roll (docs/theory/frank-close-fit.md §6).
+// K_n = (n pi / B) coth(n pi T / B). Odd n spoil heave, even n sway and roll
+// (docs/theory/frank-close-fit.md §6).
 double rectangle_irregular_wavenumber(double beam, double draft, int n);
 
 // Deepest admissible lid below the waterline for a waterline beam B and highest frequency omega_max:

@@ -42,7 +42,8 @@ std::vector<double> pchip_slopes(const std::vector<double>& x, const std::vector
 
 std::vector<double> parabolic_slopes(const std::vector<double>& x, const std::vector<double>& y) {
   const std::size_t n = x.size();
-  if (n < 2 || y.size() != n) throw ModelError("parabolic slopes", "needs at least 2 nodes and one value per node");
+  if (n < 2 || y.size() != n)
+    throw ModelError("parabolic slopes", "needs at least 2 nodes and one value per node");
   std::vector<double> h(n - 1), del(n - 1), d(n);
   for (std::size_t i = 0; i + 1 < n; ++i) {
     h[i] = x[i + 1] - x[i];

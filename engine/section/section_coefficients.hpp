@@ -11,8 +11,9 @@ struct SectionCoefficients {
 };
 
 // The same coefficients for roll about the axis at height z_axis above O (m; negative below the
-// waterline): a24' = a24 + z a22, a44' = a44 + 2 z a24 + z^2 a22, likewise b (docs/theory/frank-close-fit.md §5).
-// a42' uses a42, a44' uses the mean of a24 and a42 so that the result stays symmetric.
+// waterline): a24' = a24 + z a22, a44' = a44 + 2 z a24 + z^2 a22, likewise b
+// (docs/theory/frank-close-fit.md §5). a42' uses a42, a44' uses the mean of a24 and a42 so that the result
+// stays symmetric.
 SectionCoefficients shift_roll_axis(const SectionCoefficients& about_o, double z_axis);
 
 }  // namespace seasweep::engine

@@ -65,7 +65,8 @@ SectionState unpack(const Eigen::RowVectorXd& row, double omega, std::size_t pan
   // (re, im) pairs are the layout of std::complex<double> ([complex.numbers.general]).
   const Eigen::Index np = static_cast<Eigen::Index>(panels);
   for (Eigen::VectorXcd* psi : {&out.psi_sway, &out.psi_heave, &out.psi_roll}) {
-    *psi = Eigen::Map<const Eigen::VectorXcd>(reinterpret_cast<const std::complex<double>*>(row.data() + k), np);
+    *psi =
+        Eigen::Map<const Eigen::VectorXcd>(reinterpret_cast<const std::complex<double>*>(row.data() + k), np);
     k += 2 * np;
   }
   out.offset_potentials.resize(offsets);
@@ -80,8 +81,10 @@ std::vector<LowFrequencyForm> low_frequency_forms(std::size_t panels, std::size_
   const bool piercing = kind == SectionKind::surface_piercing;
   // Heave of a surface-piercing section radiates like a source (net flux B per unit velocity), every
   // other mode, and heave of a submerged section, like a dipole.
-  const F heave_added = piercing ? F::logarithmic : F::quadratic, heave_damping = piercing ? F::power1 : F::power5;
-  const F heave_wave = piercing ? F::power2 : F::power4, heave_potential_im = piercing ? F::quadratic : F::power4;
+  const F heave_added = piercing ? F::logarithmic : F::quadratic,
+          heave_damping = piercing ? F::power1 : F::power5;
+  const F heave_wave = piercing ? F::power2 : F::power4,
+          heave_potential_im = piercing ? F::quadratic : F::power4;
   std::vector<F> out(static_cast<std::size_t>(column_count(panels, offsets)), F::quadratic);
   out[1] = heave_added;
   for (std::size_t k : {5, 7, 8, 9}) out[k] = F::power5;
@@ -116,27 +119,41 @@ bool SectionTable::interpolated(std::size_t section, std::size_t frequency) cons
 SectionState SectionTable::at(std::size_t section, double omega) const {
   const Section& s = sections_.at(section);
   if (!(omega > 0.0) || !std::isfinite(omega)) {
-    throw ModelError("encounter frequency", "the 2-D section data need 0 < omega < infinity (a33 grows like ln(1/omega))");
+    throw ModelError("encounter frequency",
+                     "the 2-D section data need 0 < omega < infinity (a33 grows like ln(1/omega))");
   }
   const double u = std::log(omega);
   const std::size_t nf = omegas_.size();
   Eigen::RowVectorXd row;
   if (u < log_omegas_.front()) {
-    // Below the grid: the omega -> 0 forms of docs/theory/frank-close-fit.md §9, through the lowest grid frequency
-    // (and the next one for the two-parameter forms: their local slope, which at Kb = 0.002 is closer
-    // to the solves below than the leading-order slope -2 rho B^2 / pi, whose correction is O(1/ln K)).
+    // Below the grid: the omega -> 0 forms of docs/theory/frank-close-fit.md §9, through the lowest grid
+    // frequency (and the next one for the two-parameter forms: their local slope, which at Kb = 0.002 is
+    // closer to the solves below than the leading-order slope -2 rho B^2 / pi, whose correction is O(1/ln
+    // K)).
     const double w0 = omegas_[0], w1 = omegas_[1], r = omega / w0;
     const double q = (omega * omega - w0 * w0) / (w1 * w1 - w0 * w0);
     const double l = (u - log_omegas_[0]) / (log_omegas_[1] - log_omegas_[0]);
     row = s.values.row(0);
     for (Eigen::Index k = 0; k < row.size(); ++k) {
       switch (s.low_frequency[static_cast<std::size_t>(k)]) {
-        case LowFrequencyForm::logarithmic: row[k] += (s.values(1, k) - row[k]) * l; break;
-        case LowFrequencyForm::quadratic: row[k] += (s.values(1, k) - row[k]) * q; break;
-        case LowFrequencyForm::power1: row[k] *= r; break;
-        case LowFrequencyForm::power2: row[k] *= r * r; break;
-        case LowFrequencyForm::power4: row[k] *= (r * r) * (r * r); break;
-        case LowFrequencyForm::power5: row[k] *= (r * r) * (r * r) * r; break;
+        case LowFrequencyForm::logarithmic:
+          row[k] += (s.values(1, k) - row[k]) * l;
+          break;
+        case LowFrequencyForm::quadratic:
+          row[k] += (s.values(1, k) - row[k]) * q;
+          break;
+        case LowFrequencyForm::power1:
+          row[k] *= r;
+          break;
+        case LowFrequencyForm::power2:
+          row[k] *= r * r;
+          break;
+        case LowFrequencyForm::power4:
+          row[k] *= (r * r) * (r * r);
+          break;
+        case LowFrequencyForm::power5:
+          row[k] *= (r * r) * (r * r) * r;
+          break;
       }
     }
   } else if (u >= log_omegas_.back()) {
@@ -146,7 +163,8 @@ SectionState SectionTable::at(std::size_t section, double omega) const {
     const std::size_t i = pchip_interval(log_omegas_, u);
     const auto w = hermite_weights(log_omegas_[i], log_omegas_[i + 1], u);
     const Eigen::Index r = static_cast<Eigen::Index>(i);
-    row = w[0] * s.values.row(r) + w[1] * s.values.row(r + 1) + w[2] * s.slopes.row(r) + w[3] * s.slopes.row(r + 1);
+    row = w[0] * s.values.row(r) + w[1] * s.values.row(r + 1) + w[2] * s.slopes.row(r) +
+          w[3] * s.slopes.row(r + 1);
   }
   return unpack(row, omega, s.panels.size(), s.offsets);
 }
@@ -300,8 +318,8 @@ SectionTable SectionTableBuilder::assemble(std::vector<SectionCell> cells) const
     for (SectionCell& cell : section.cells) {
       SectionSolution& solution = cell.solution;
       std::vector<Panel>().swap(solution.panels);
-      for (Eigen::VectorXcd* v : {&solution.psi_sway, &solution.psi_heave, &solution.psi_roll, &solution.sigma_sway,
-                                  &solution.sigma_heave, &solution.sigma_roll})
+      for (Eigen::VectorXcd* v : {&solution.psi_sway, &solution.psi_heave, &solution.psi_roll,
+                                  &solution.sigma_sway, &solution.sigma_heave, &solution.sigma_roll})
         v->resize(0);
       std::vector<ModePotentials>().swap(cell.offset_potentials);
     }

@@ -39,10 +39,12 @@ struct SectionState {
   std::complex<double> wave_sway, wave_heave, wave_roll;
 };
 
-// How a tabulated quantity behaves as omega -> 0 (docs/theory/frank-close-fit.md §9); the extrapolation below the grid.
+// How a tabulated quantity behaves as omega -> 0 (docs/theory/frank-close-fit.md §9); the extrapolation below
+// the grid.
 enum class LowFrequencyForm {
   logarithmic,  // f0 + (f1 - f0) ln(omega/omega0) / ln(omega1/omega0): surface-piercing a33 and Re psi3
-  quadratic,    // a finite limit approached linearly in K: f0 + (f1 - f0)(omega^2 - omega0^2)/(omega1^2 - omega0^2)
+  quadratic,    // a finite limit approached linearly in K: f0 + (f1 - f0)(omega^2 - omega0^2)/(omega1^2 -
+                // omega0^2)
   power1,       // f0 (omega/omega0)^n, vanishing at omega = 0
   power2,
   power4,
@@ -65,11 +67,10 @@ class SectionTable {
 
   // State at an encounter frequency 0 < omega < infinity (ModelError otherwise): inside the grid a
   // cubic Hermite interpolant in ln omega with three-point slopes. Below the grid the forms of
-  // docs/theory/frank-close-fit.md §9 from the lowest grid frequencies: surface-piercing a33 and Re psi3 grow like
-  // ln(1/omega); b33 ~ omega, heave wave amplitude ~ omega^2; sway and roll
-  // (and heave of a submerged section) b ~ omega^5, wave amplitudes and Im psi ~ omega^4; the
-  // finite limits approached linearly in omega^2. Above the grid everything is held at the last
-  // grid frequency. Thread-safe.
+  // docs/theory/frank-close-fit.md §9 from the lowest grid frequencies: surface-piercing a33 and Re psi3 grow
+  // like ln(1/omega); b33 ~ omega, heave wave amplitude ~ omega^2; sway and roll (and heave of a submerged
+  // section) b ~ omega^5, wave amplitudes and Im psi ~ omega^4; the finite limits approached linearly in
+  // omega^2. Above the grid everything is held at the last grid frequency. Thread-safe.
   SectionState at(std::size_t section, double omega) const;
   SectionCoefficients coefficients(std::size_t section, double omega) const;
 
@@ -82,8 +83,8 @@ class SectionTable {
     std::vector<bool> interpolated;
     // Row-major: at() combines whole frequency rows, so a row is contiguous (issue #17).
     using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-    Rows values;  // rows = frequencies, columns = packed real quantities
-    Rows slopes;  // d/d(ln omega)
+    Rows values;                                  // rows = frequencies, columns = packed real quantities
+    Rows slopes;                                  // d/d(ln omega)
     std::vector<LowFrequencyForm> low_frequency;  // one per column
   };
   std::vector<double> omegas_;

@@ -13,7 +13,9 @@ constexpr std::size_t kMinGridPoints = 2001;
 constexpr int kSimpsonIntervals = 40000;  // per half of the normalisation integral: error << 1e-12
 constexpr double kSameHeadingDeg = 1e-8;  // np.isclose of two headings in degrees
 
-double pm_shape(double x) { return x > 0.0 ? 5.0 * std::pow(x, -5.0) * std::exp(-1.25 * std::pow(x, -4.0)) : 0.0; }
+double pm_shape(double x) {
+  return x > 0.0 ? 5.0 * std::pow(x, -5.0) * std::exp(-1.25 * std::pow(x, -4.0)) : 0.0;
+}
 
 double peak_enhancement(double x, double gamma) {
   const double sigma = x <= 1.0 ? 0.07 : 0.09;
@@ -60,7 +62,8 @@ double jonswap_normalisation(double gamma) {
   const auto f = [gamma](double x) { return pm_shape(x) * peak_enhancement(x, gamma); };
   // x in (0, 1] directly; [1, inf) with x = 1/t, dx = dt/t^2 (the integrand is smooth in t).
   const double lo = simpson(f, 0.0, 1.0, kSimpsonIntervals);
-  const double hi = simpson([&](double t) { return t > 0.0 ? f(1.0 / t) / (t * t) : 0.0; }, 0.0, 1.0, kSimpsonIntervals);
+  const double hi =
+      simpson([&](double t) { return t > 0.0 ? f(1.0 / t) / (t * t) : 0.0; }, 0.0, 1.0, kSimpsonIntervals);
   last_gamma = gamma;
   last_value = lo + hi;
   return last_value;
@@ -70,7 +73,8 @@ double wave_spectrum(const SeaState& sea, double omega) {
   const double wp = 2.0 * std::numbers::pi / sea.tp;
   const double x = omega / wp;
   double shape = pm_shape(x);
-  if (sea.kind == SpectrumKind::jonswap) shape *= peak_enhancement(x, sea.gamma) / jonswap_normalisation(sea.gamma);
+  if (sea.kind == SpectrumKind::jonswap)
+    shape *= peak_enhancement(x, sea.gamma) / jonswap_normalisation(sea.gamma);
   return sea.hs * sea.hs / 16.0 * shape / wp;
 }
 
@@ -78,9 +82,11 @@ std::vector<double> integration_grid(std::vector<double> omega, double tp) {
   std::sort(omega.begin(), omega.end());
   const double lo = omega.front(), hi = omega.back();
   const auto n = std::max<std::size_t>(
-      kMinGridPoints, static_cast<std::size_t>(std::ceil((hi - lo) * tp / (2.0 * std::numbers::pi) * kStepsPerPeak)) + 1);
+      kMinGridPoints,
+      static_cast<std::size_t>(std::ceil((hi - lo) * tp / (2.0 * std::numbers::pi) * kStepsPerPeak)) + 1);
   std::vector<double> grid(omega);
-  for (std::size_t i = 0; i < n; ++i) grid.push_back(lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1));
+  for (std::size_t i = 0; i < n; ++i)
+    grid.push_back(lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1));
   std::sort(grid.begin(), grid.end());
   grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
   return grid;
@@ -88,8 +94,8 @@ std::vector<double> integration_grid(std::vector<double> omega, double tp) {
 
 double ResponseMoments::significant_amplitude() const { return 2.0 * std::sqrt(m0); }
 
-ResponseMoments response_moments(const std::vector<DirectionalTransfer>& dirs, const SeaState& sea, double speed,
-                                 double gravity) {
+ResponseMoments response_moments(const std::vector<DirectionalTransfer>& dirs, const SeaState& sea,
+                                 double speed, double gravity) {
   const double norm = sea.kind == SpectrumKind::jonswap ? jonswap_normalisation(sea.gamma) : 1.0;
   const double wp = 2.0 * std::numbers::pi / sea.tp;
   ResponseMoments out;
@@ -97,7 +103,8 @@ ResponseMoments response_moments(const std::vector<DirectionalTransfer>& dirs, c
     if (d.omega.size() < 2) continue;  // no frequency range: no energy
     std::vector<std::size_t> order(d.omega.size());
     std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d.omega[a] < d.omega[b]; });
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return d.omega[a] < d.omega[b]; });
     std::vector<double> w(order.size()), r(order.size());
     for (std::size_t i = 0; i < order.size(); ++i) w[i] = d.omega[order[i]], r[i] = d.rao2[order[i]];
     const std::vector<double> grid = integration_grid(d.omega, sea.tp);
@@ -132,7 +139,8 @@ std::size_t drop_missing(DirectionalTransfer& t) {
   return dropped;
 }
 
-std::vector<WaveDirection> spreading_directions(double mean_deg, const std::vector<double>& headings_deg, double s) {
+std::vector<WaveDirection> spreading_directions(double mean_deg, const std::vector<double>& headings_deg,
+                                                double s) {
   std::vector<WaveDirection> all;
   if (s == 0.0) {
     for (double h : headings_deg)
@@ -142,8 +150,9 @@ std::vector<WaveDirection> spreading_directions(double mean_deg, const std::vect
   for (double h : headings_deg) all.push_back({std::fmod(std::fmod(h, 360.0) + 360.0, 360.0), h, false, 0.0});
   for (double h : headings_deg) {
     const double mirror = std::fmod(std::fmod(360.0 - h, 360.0) + 360.0, 360.0);
-    const bool have = std::any_of(all.begin(), all.end(),
-                                  [&](const WaveDirection& d) { return std::abs(d.direction_deg - mirror) < kSameHeadingDeg; });
+    const bool have = std::any_of(all.begin(), all.end(), [&](const WaveDirection& d) {
+      return std::abs(d.direction_deg - mirror) < kSameHeadingDeg;
+    });
     if (!have) all.push_back({mirror, h, true, 0.0});
   }
   std::vector<std::pair<double, WaveDirection>> inside;
@@ -153,14 +162,16 @@ std::vector<WaveDirection> spreading_directions(double mean_deg, const std::vect
     theta -= 180.0;
     if (std::abs(theta) <= 90.0 + 1e-9) inside.emplace_back(theta, d);
   }
-  std::stable_sort(inside.begin(), inside.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(inside.begin(), inside.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   if (inside.size() < 2) return {};
   const std::size_t n = inside.size();
   double total = 0.0;
   std::vector<WaveDirection> out;
   for (std::size_t i = 0; i < n; ++i) {
     const double left = i > 0 ? inside[i].first - inside[i - 1].first : inside[1].first - inside[0].first;
-    const double right = i + 1 < n ? inside[i + 1].first - inside[i].first : inside[n - 1].first - inside[n - 2].first;
+    const double right =
+        i + 1 < n ? inside[i + 1].first - inside[i].first : inside[n - 1].first - inside[n - 2].first;
     const double cell = (i == 0 ? left : i + 1 == n ? right : left + right) / 2.0;
     WaveDirection d = inside[i].second;
     d.weight = spreading(inside[i].first, s) * cell;

@@ -34,15 +34,15 @@ struct DirectionalTransfer {
 };
 
 struct ResponseMoments {
-  double m0 = 0.0;    // int S_R d omega
-  double m2e = 0.0;   // int omega_e^2 S_R d omega (the moment of the response's rate)
+  double m0 = 0.0;                       // int S_R d omega
+  double m2e = 0.0;                      // int omega_e^2 S_R d omega (the moment of the response's rate)
   double significant_amplitude() const;  // 2 sqrt(m0)
 };
 
 // m0 and m2_e over the absolute frequency with trapezoids on integration_grid() of each direction's
 // frequencies: |H|^2 linear in omega between them and 0 outside; omega_e = omega - omega^2 V cos(mu) / g.
-ResponseMoments response_moments(const std::vector<DirectionalTransfer>& dirs, const SeaState& sea, double speed,
-                                 double gravity);
+ResponseMoments response_moments(const std::vector<DirectionalTransfer>& dirs, const SeaState& sea,
+                                 double speed, double gravity);
 
 // The transfer without its NaN frequencies (wavelengths the sweep did not compute, e.g. where
 // |omega_e| is too small): |H|^2 is then interpolated across them. Returns how many were dropped.
@@ -61,6 +61,7 @@ struct WaveDirection {
 // wave_directions, spreading_weights): trapezoidal weights in theta over |theta| <= 90 deg,
 // normalised to sum 1. s = 0 gives the mean heading alone (long-crested). Empty when fewer than two
 // directions lie within 90 deg of the mean (s > 0) or the mean is not stored (s = 0).
-std::vector<WaveDirection> spreading_directions(double mean_deg, const std::vector<double>& headings_deg, double s);
+std::vector<WaveDirection> spreading_directions(double mean_deg, const std::vector<double>& headings_deg,
+                                                double s);
 
 }  // namespace seasweep::engine

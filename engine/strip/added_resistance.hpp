@@ -51,10 +51,10 @@ struct AddedResistance {
   double radiated_power = 0.0;  // mean power radiated by the relative motion, W/m^2 per zeta_a^2
 };
 
-// Gerritsma & Beukelman: R_aw = -k cos(mu) / (2 omega_e) int b33* |v|^2 dx (docs/theory/added-resistance.md §3),
-// for head to beam seas (90 <= mu <= 270 deg). NaN (all three fields) where the wavelength was not
-// computed, its heave or pitch is NaN, or the heading is outside the method's range (following to
-// quartering seas). Needs state.eta solved (solve_vertical).
+// Gerritsma & Beukelman: R_aw = -k cos(mu) / (2 omega_e) int b33* |v|^2 dx
+// (docs/theory/added-resistance.md §3), for head to beam seas (90 <= mu <= 270 deg). NaN (all three fields)
+// where the wavelength was not computed, its heave or pitch is NaN, or the heading is outside the method's
+// range (following to quartering seas). Needs state.eta solved (solve_vertical).
 AddedResistance gerritsma_beukelman(const WavelengthState& state, const StripModel& model,
                                     const std::vector<double>& mean_drafts);
 

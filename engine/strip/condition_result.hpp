@@ -35,19 +35,27 @@ enum class ConditionStatus : std::int8_t {
 // The status's name, as the store's flag_meanings spell it.
 constexpr const char* status_name(ConditionStatus s) {
   switch (s) {
-    case ConditionStatus::not_computed: return "not_computed";
-    case ConditionStatus::ok: return "ok";
-    case ConditionStatus::ok_with_warnings: return "ok_with_warnings";
-    case ConditionStatus::numerical_failure: return "numerical_failure";
-    case ConditionStatus::invalid_input: return "invalid_input";
-    case ConditionStatus::internal_error: return "internal_error";
-    case ConditionStatus::roll_not_converged: return "roll_not_converged";
+    case ConditionStatus::not_computed:
+      return "not_computed";
+    case ConditionStatus::ok:
+      return "ok";
+    case ConditionStatus::ok_with_warnings:
+      return "ok_with_warnings";
+    case ConditionStatus::numerical_failure:
+      return "numerical_failure";
+    case ConditionStatus::invalid_input:
+      return "invalid_input";
+    case ConditionStatus::internal_error:
+      return "internal_error";
+    case ConditionStatus::roll_not_converged:
+      return "roll_not_converged";
   }
   return "unknown";
 }
 
 inline constexpr int kDegreesOfFreedom = 6;  // surge, sway, heave, roll, pitch, yaw
-inline constexpr int kLoadComponents = 5;    // V2 horizontal shear, V3 vertical shear, V4 torsion, V5, V6 bending
+inline constexpr int kLoadComponents =
+    5;  // V2 horizontal shear, V3 vertical shear, V4 torsion, V5, V6 bending
 inline constexpr int kPointMotionComponents = 9;  // x, y, z displacement, then velocity, then acceleration
 
 struct RollIterationRecord {
@@ -61,7 +69,7 @@ struct ConditionResult {
   std::size_t condition_id = 0;  // index in the sweep's condition matrix (stable across runs and shards)
   Condition condition;
   ConditionStatus status = ConditionStatus::not_computed;
-  std::string message;                // why it failed, or the warnings joined
+  std::string message;  // why it failed, or the warnings joined
   std::vector<std::string> warnings;
 
   // Per wavelength ratio, in the sweep's order.
@@ -87,8 +95,8 @@ struct ConditionResult {
   std::vector<std::complex<double>> point_motion;
   std::vector<std::complex<double>> relative_motion;
   std::size_t n_points = 0;
-  // added_resistance[w]: R_aw / (rho g zeta_a^2 B^2 / Lpp), Gerritsma-Beukelman (docs/theory/added-resistance.md);
-  // NaN in following to quartering seas, outside the method's range.
+  // added_resistance[w]: R_aw / (rho g zeta_a^2 B^2 / Lpp), Gerritsma-Beukelman
+  // (docs/theory/added-resistance.md); NaN in following to quartering seas, outside the method's range.
   std::vector<double> added_resistance;
 
   // Optional (SolveOptions::coefficients): the equations of motion per wavelength in SI units,
@@ -96,12 +104,12 @@ struct ConditionResult {
   // (docs/theory/strip-theory.md §2), B44v the linearised viscous roll damping of the wavelength (it depends
   // on the frequency). Row i is the force of mode i, column j the motion of mode j. A and B include
   // the speed and transom terms and the surge added mass; B is potential damping only.
-  std::vector<double> added_mass;                  // [(w * 6 + i) * 6 + j]
-  std::vector<double> damping;                     // [(w * 6 + i) * 6 + j]
-  std::vector<std::complex<double>> excitation;    // [w * 6 + i], per unit wave amplitude
-  std::vector<double> viscous_roll_damping;        // [w], N m s
-  std::vector<double> restoring;                   // [i * 6 + j]
-  std::vector<double> mass_matrix;                 // [i * 6 + j]
+  std::vector<double> added_mass;                // [(w * 6 + i) * 6 + j]
+  std::vector<double> damping;                   // [(w * 6 + i) * 6 + j]
+  std::vector<std::complex<double>> excitation;  // [w * 6 + i], per unit wave amplitude
+  std::vector<double> viscous_roll_damping;      // [w], N m s
+  std::vector<double> restoring;                 // [i * 6 + j]
+  std::vector<double> mass_matrix;               // [i * 6 + j]
 
   RollIterationRecord roll;
 };

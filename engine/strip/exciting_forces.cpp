@@ -38,7 +38,8 @@ constexpr int kSectionMode[6] = {1, 2, 3, 4, 3, 2};
 
 WaveExcitation wave_excitation(const WaveExcitationInput& in) {
   const IncidentWave& wave = in.wave;
-  if (wave.encounter_frequency == 0.0) throw NumericalError("wave_excitation: the encounter frequency is zero");
+  if (wave.encounter_frequency == 0.0)
+    throw NumericalError("wave_excitation: the encounter frequency is zero");
   const cd iw(0.0, wave.encounter_frequency);
   WaveExcitation out;
   out.sections.reserve(in.strips.size());
@@ -47,10 +48,12 @@ WaveExcitation wave_excitation(const WaveExcitationInput& in) {
     const StripWaveSection& strip = in.strips[s];
     const SectionalExcitation x = sectional_wave_force(strip, wave, in.density, in.gravity);
     out.sections.push_back(x);
-    const cd fk_mode[5] = {x.froude_krylov_surge, x.froude_krylov_sway, x.froude_krylov_heave, x.froude_krylov_roll, 0.0};
+    const cd fk_mode[5] = {x.froude_krylov_surge, x.froude_krylov_sway, x.froude_krylov_heave,
+                           x.froude_krylov_roll, 0.0};
     // The pitch moment z n1 of the surge pressure, i k_x rho g int z p_I dV (Gauss's theorem, as for
     // F1), a model switch (docs/theory/model-switches.md): STF70 eq. 19 leaves it out; with it the
-    // surge-pitch inertia M15 = M zG does not break wave following in long waves (docs/theory/strip-theory.md).
+    // surge-pitch inertia M15 = M zG does not break wave following in long waves
+    // (docs/theory/strip-theory.md).
     const cd fk_pitch_surge = in.surge_pressure_pitch_moment ? x.froude_krylov_pitch_surge : cd(0.0);
     const cd d_mode[5] = {0.0, x.diffraction_sway, x.diffraction_heave, x.diffraction_roll, 0.0};
     const WavePhaseIntegrals e = wave_phase_integrals(strip.span, wave.kx);
@@ -61,7 +64,8 @@ WaveExcitation wave_excitation(const WaveExcitationInput& in) {
       out.froude_krylov(j) += fk_mode[jj - 1] * lever_integral;
       if (j == 4) out.froude_krylov(j) += fk_pitch_surge * e.e0;
       if (j == 0) continue;
-      // F^D_j = int w_j D_J dx - W_x int w_j' D_J/(i omega) dx + |W_x| [w_j D_J/(i omega)]_{x_A} (docs/theory/strip-theory.md §4)
+      // F^D_j = int w_j D_J dx - W_x int w_j' D_J/(i omega) dx + |W_x| [w_j D_J/(i omega)]_{x_A}
+      // (docs/theory/strip-theory.md §4)
       out.diffraction(j) += d_mode[jj - 1] * (lever_integral - in.inflow_speed * w.c1 * e.e0 / iw);
       if (in.transom_strip && *in.transom_strip == s) transom_d[j] = d_mode[jj - 1];
     }
@@ -69,7 +73,8 @@ WaveExcitation wave_excitation(const WaveExcitationInput& in) {
   if (in.transom_strip) {
     const cd phase = std::exp(cd(0.0, -wave.kx * in.transom_x));
     for (int j = 1; j < 6; ++j) {
-      out.diffraction(j) += std::abs(in.inflow_speed) * kLever[j].at(in.transom_x) * transom_d[j] * phase / iw;
+      out.diffraction(j) +=
+          std::abs(in.inflow_speed) * kLever[j].at(in.transom_x) * transom_d[j] * phase / iw;
     }
   }
   return out;
@@ -77,8 +82,8 @@ WaveExcitation wave_excitation(const WaveExcitationInput& in) {
 
 double height_kernel(double u) { return height_kernel_with(u, std::exp(u)); }
 
-SectionalExcitation sectional_wave_force(const StripWaveSection& strip, const IncidentWave& wave, double density,
-                                         double gravity) {
+SectionalExcitation sectional_wave_force(const StripWaveSection& strip, const IncidentWave& wave,
+                                         double density, double gravity) {
   const std::vector<Panel>& panels = *strip.panels;
   const double k = wave.wavenumber, ky = wave.ky, rho_g = density * gravity;
   const double ratio = k > 0.0 ? ky / k : 0.0;
@@ -108,21 +113,22 @@ SectionalExcitation sectional_wave_force(const StripWaveSection& strip, const In
       heave += 2.0 * p.normal.z * c * decay * dl;
       sway += cd(0.0, -2.0) * p.normal.y * sn * decay * dl;
       roll += cd(0.0, -2.0) * n4 * sn * decay * dl;
-      // Gauss's theorem with F = cos(k_y y) (e^{kz} - 1)/k, which vanishes on the waterline (docs/theory/strip-theory.md §7).
+      // Gauss's theorem with F = cos(k_y y) (e^{kz} - 1)/k, which vanishes on the waterline
+      // (docs/theory/strip-theory.md §7).
       const double kz = k * z;
       const double f_z = k > 0.0 ? (std::abs(kz) < kExpm1Below ? std::expm1(kz) : decay - 1.0) / k : z;
       area_weight += 2.0 * c * f_z * p.normal.z * dl;
       // Likewise with F = z^2 (e^{kz}(kz - 1) + 1)/(kz)^2, whose z-derivative is z e^{kz}.
       area_height_weight += 2.0 * c * z * z * height_kernel_with(kz, decay) * p.normal.z * dl;
     }
-    // docs/theory/strip-theory.md §4: D_J = rho omega omega_0 int psi_J (n3 - i (k_y/k) n2) e^{kz} e^{-i k_y y} dl,
-    // both sides, with psi(port) = eps psi(starboard), at the panel midpoints.
+    // docs/theory/strip-theory.md §4: D_J = rho omega omega_0 int psi_J (n3 - i (k_y/k) n2) e^{kz} e^{-i k_y
+    // y} dl, both sides, with psi(port) = eps psi(starboard), at the panel midpoints.
     const double w = e_mid * p.length;
     const Eigen::Index ii = static_cast<Eigen::Index>(i);
     d_heave += (*strip.psi_heave)(ii) * (2.0 * p.normal.z * c_mid - 2.0 * ratio * p.normal.y * s_mid) * w;
     const cd odd = cd(0.0, -2.0) * (p.normal.z * s_mid + ratio * p.normal.y * c_mid) * w;
-    d_sway += (*strip.psi_sway)(ii) * odd;
-    d_roll += (*strip.psi_roll)(ii) * odd;
+    d_sway += (*strip.psi_sway)(ii)*odd;
+    d_roll += (*strip.psi_roll)(ii)*odd;
   }
   const double diffraction_scale = density * wave.encounter_frequency * wave.wave_frequency;
   SectionalExcitation e;

@@ -1,11 +1,10 @@
 #pragma once
 // Wave exciting forces of strip theory: Froude-Krylov and the STF diffraction approximation,
 // with the speed and end terms (docs/theory/strip-theory.md §4), and the Froude-Krylov surge force (§7).
+#include <Eigen/Core>
 #include <complex>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "engine/section/panel_geometry.hpp"
 #include "engine/strip/strip_integrals.hpp"
@@ -59,8 +58,8 @@ struct SectionalExcitation {
 };
 
 // The sectional force of one strip's section (its span is not used).
-SectionalExcitation sectional_wave_force(const StripWaveSection& strip, const IncidentWave& wave, double density,
-                                         double gravity);
+SectionalExcitation sectional_wave_force(const StripWaveSection& strip, const IncidentWave& wave,
+                                         double density, double gravity);
 
 struct WaveExcitation {
   Vector6cd froude_krylov = Vector6cd::Zero();  // modes 1..6 at indices 0..5, per unit wave amplitude
@@ -72,7 +71,8 @@ struct WaveExcitation {
 WaveExcitation wave_excitation(const WaveExcitationInput& input);
 
 // The quadrature the excitation uses, shared with the sectional loads so that they integrate to
-// the very forces of the equations of motion (docs/theory/sea-loads.md §5): two-point Gauss-Legendre per panel.
+// the very forces of the equations of motion (docs/theory/sea-loads.md §5): two-point Gauss-Legendre per
+// panel.
 inline constexpr double kPanelGaussNode = 0.57735026918962576451;
 
 // (e^u (u - 1) + 1) / u^2 = sum_{m>=2} (m-1) u^(m-2) / m!, the z-antiderivative kernel of z e^{kz}

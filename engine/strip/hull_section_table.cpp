@@ -8,7 +8,8 @@
 
 namespace seasweep::engine {
 
-EncounterRange encounter_range(const Hull& hull, const std::vector<double>& headings_deg, const std::vector<double>& froude_numbers,
+EncounterRange encounter_range(const Hull& hull, const std::vector<double>& headings_deg,
+                               const std::vector<double>& froude_numbers,
                                const std::vector<double>& wavelength_ratios) {
   EncounterRange r{std::numeric_limits<double>::infinity(), 0.0};
   const double g = hull.gravity();
@@ -17,7 +18,8 @@ EncounterRange encounter_range(const Hull& hull, const std::vector<double>& head
       const double speed = fn * std::sqrt(g * hull.lpp());
       for (double ratio : wavelength_ratios) {
         const double k = 2.0 * std::numbers::pi / (ratio * hull.lpp());
-        const double omega = std::abs(std::sqrt(g * k) - k * speed * std::cos(heading * std::numbers::pi / 180.0));
+        const double omega =
+            std::abs(std::sqrt(g * k) - k * speed * std::cos(heading * std::numbers::pi / 180.0));
         r.min_omega = std::min(r.min_omega, omega);
         r.max_omega = std::max(r.max_omega, omega);
       }
@@ -35,8 +37,8 @@ std::vector<double> section_frequency_grid(const Hull& hull, const FrequencyGrid
   return hull_frequency_grid(hull.lpp(), hull.gravity());
 }
 
-SectionTableInput section_table_input(const Hull& hull, std::vector<double> omegas, IrregularFrequencyMode treatment,
-                                      CloseFitOptions options) {
+SectionTableInput section_table_input(const Hull& hull, std::vector<double> omegas,
+                                      IrregularFrequencyMode treatment, CloseFitOptions options) {
   SectionTableInput in;
   for (const Strip& s : hull.strips()) {
     in.contours.push_back(hull.stations()[s.station].offsets);

@@ -15,7 +15,8 @@ struct EncounterRange {
   double min_omega = 0.0;
   double max_omega = 0.0;
 };
-EncounterRange encounter_range(const Hull& hull, const std::vector<double>& headings_deg, const std::vector<double>& froude_numbers,
+EncounterRange encounter_range(const Hull& hull, const std::vector<double>& headings_deg,
+                               const std::vector<double>& froude_numbers,
                                const std::vector<double>& wavelength_ratios);
 
 // The grid: Data Card Set 21 where given (frequency_grid_from_card21), otherwise the hull grid
@@ -23,7 +24,7 @@ EncounterRange encounter_range(const Hull& hull, const std::vector<double>& head
 std::vector<double> section_frequency_grid(const Hull& hull, const FrequencyGridRequest& request);
 
 // The interior sections of `hull` with `options.irregular` set from the treatment.
-SectionTableInput section_table_input(const Hull& hull, std::vector<double> omegas, IrregularFrequencyMode treatment,
-                                      CloseFitOptions options = {});
+SectionTableInput section_table_input(const Hull& hull, std::vector<double> omegas,
+                                      IrregularFrequencyMode treatment, CloseFitOptions options = {});
 
 }  // namespace seasweep::engine

@@ -30,8 +30,11 @@ cd sectional_force(const SectionCoefficients& c, int row_mode, int column_mode, 
 }  // namespace
 
 Matrix6cd radiation_matrix(const StripRadiationInput& in) {
-  if (in.omega == 0.0) throw NumericalError("radiation_matrix: the encounter frequency is zero; the speed terms W/(i omega) diverge");
-  if (in.spans.size() != in.sections.size()) throw ModelError("strips", "radiation_matrix: one set of 2-D coefficients per strip");
+  if (in.omega == 0.0)
+    throw NumericalError(
+        "radiation_matrix: the encounter frequency is zero; the speed terms W/(i omega) diverge");
+  if (in.spans.size() != in.sections.size())
+    throw ModelError("strips", "radiation_matrix: one set of 2-D coefficients per strip");
   const cd iw(0.0, in.omega);
   const cd speed_term = in.inflow_speed / iw;
   const Linear w[6] = {{0, 0}, {1, 0}, {1, 0}, {1, 0}, {0, -1}, {0, 1}};
@@ -47,7 +50,8 @@ Matrix6cd radiation_matrix(const StripRadiationInput& in) {
         const StripSpan& span = in.spans[s];
         const cd pi = sectional_force(in.sections[s], jj, kk, in.omega);
         // int w_j p_k dx and int w_j' p_k dx over the strip, exactly (uniform cylinder).
-        const cd wp = w[j].c0 * p[k].c0 * span.moment0() + (w[j].c0 * p[k].c1 + w[j].c1 * p[k].c0) * span.moment1() +
+        const cd wp = w[j].c0 * p[k].c0 * span.moment0() +
+                      (w[j].c0 * p[k].c1 + w[j].c1 * p[k].c0) * span.moment1() +
                       w[j].c1 * p[k].c1 * span.moment2();
         const cd wdp = w[j].c1 * (p[k].c0 * span.moment0() + p[k].c1 * span.moment1());
         sum += pi * (iw * wp - in.inflow_speed * wdp);

@@ -1,11 +1,10 @@
 #pragma once
 // Speed-dependent added mass and damping of Salvesen, Tuck & Faltinsen (1970), from the one
 // general formula of docs/theory/strip-theory.md §3, which holds in either frame.
+#include <Eigen/Core>
 #include <complex>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "engine/section/section_coefficients.hpp"
 #include "engine/strip/strip_integrals.hpp"
@@ -19,8 +18,8 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 struct StripRadiationInput {
   std::vector<StripSpan> spans;
   std::vector<SectionCoefficients> sections;  // same size as spans
-  double omega = 0.0;          // encounter frequency (rad/s), signed; must not be 0
-  double inflow_speed = 0.0;   // W_x, the x component of the steady stream seen from the ship (P-frame: +V)
+  double omega = 0.0;                         // encounter frequency (rad/s), signed; must not be 0
+  double inflow_speed = 0.0;  // W_x, the x component of the steady stream seen from the ship (P-frame: +V)
   // The transom end term (IEND = 1): the strip whose aft end is the transom, and x_A.
   std::optional<std::size_t> transom_strip;
   double transom_x = 0.0;

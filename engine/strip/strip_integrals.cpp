@@ -15,7 +15,8 @@ WavePhaseIntegrals wave_phase_integrals(const StripSpan& span, double kappa) {
   using cd = std::complex<double>;
   const double mid = 0.5 * (span.x_begin + span.x_end), h = 0.5 * span.length(), u = kappa * h;
   const cd phase = std::exp(cd(0.0, -kappa * mid));
-  // int_{-h}^{h} exp(-i kappa s) ds = 2h sin(u)/u; int_{-h}^{h} s exp(-i kappa s) ds = -2i h^2 (sin u - u cos u)/u^2.
+  // int_{-h}^{h} exp(-i kappa s) ds = 2h sin(u)/u; int_{-h}^{h} s exp(-i kappa s) ds = -2i h^2 (sin u - u cos
+  // u)/u^2.
   double even, odd;
   if (std::abs(u) < kSeriesLimit) {
     even = 2.0 * h * (1.0 - u * u / 6.0);

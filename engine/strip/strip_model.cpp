@@ -10,8 +10,9 @@ namespace seasweep::engine {
 double soding_surge_added_mass(double mass, double density, double lpp) {
   const double denominator = std::numbers::pi * std::sqrt(density * lpp * lpp * lpp / mass) - 14.0;
   if (!(denominator > 0.0)) {
-    throw ModelError("surge added mass", "Soding's formula M / (pi sqrt(rho L^3/M) - 14) needs rho L^3 / M > 19.9; found " +
-                                             std::to_string(density * lpp * lpp * lpp / mass));
+    throw ModelError("surge added mass",
+                     "Soding's formula M / (pi sqrt(rho L^3/M) - 14) needs rho L^3 / M > 19.9; found " +
+                         std::to_string(density * lpp * lpp * lpp / mass));
   }
   return mass / denominator;
 }
@@ -54,12 +55,14 @@ StripModel make_strip_model(const ShipModel& ship) {
     // while the strips aft of it are still integrated, counting the stern twice.
     if (ixast < 1 || static_cast<std::size_t>(ixast) != m.spans.size()) {
       throw ModelError("transom_section", "IXAST = " + std::to_string(ixast) + " must be the last section, " +
-                                              std::to_string(m.spans.size()) + ", when the end terms are on (IEND = 1)");
+                                              std::to_string(m.spans.size()) +
+                                              ", when the end terms are on (IEND = 1)");
     }
     m.transom_strip = static_cast<std::size_t>(ixast - 1);
     m.transom_x = m.spans[*m.transom_strip].x_end;
   }
-  if (ship.model.surge == SurgeModel::strip_pressure) m.surge_surface = surge_surface(hull, origin, m.transom_strip.has_value());
+  if (ship.model.surge == SurgeModel::strip_pressure)
+    m.surge_surface = surge_surface(hull, origin, m.transom_strip.has_value());
   return m;
 }
 

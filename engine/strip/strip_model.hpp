@@ -19,7 +19,7 @@ struct StripModel {
   double lpp = 0.0, beam = 0.0, density = 0.0, gravity = 0.0;
   Hydrostatics hydrostatics;
   MassProperties mass;
-  std::vector<StripSpan> spans;  // program frame (x aft of the origin), one per interior station
+  std::vector<StripSpan> spans;             // program frame (x aft of the origin), one per interior station
   Matrix6d mass_matrix = Matrix6d::Zero();  // docs/theory/strip-theory.md §6, about the origin
   Matrix6d restoring = Matrix6d::Zero();    // docs/theory/strip-theory.md §5; V (zB - zG) in C55 per options
   double surge_added_mass = 0.0;            // docs/theory/strip-theory.md §7, Soding's formula

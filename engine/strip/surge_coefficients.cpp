@@ -91,12 +91,15 @@ void add_patches(const Side& a, const Side& b, std::vector<SurgeSurfacePoint>& o
   std::vector<double> taus = a.track->t;
   taus.insert(taus.end(), b.track->t.begin(), b.track->t.end());
   std::sort(taus.begin(), taus.end());
-  taus.erase(std::unique(taus.begin(), taus.end(), [](double p, double q) { return q - p < kSameParameter; }), taus.end());
+  taus.erase(std::unique(taus.begin(), taus.end(), [](double p, double q) { return q - p < kSameParameter; }),
+             taus.end());
   const double dx = b.x - a.x;
   constexpr double kGauss[2] = {0.5 - 0.5 * kPanelGaussNode, 0.5 + 0.5 * kPanelGaussNode};
   for (std::size_t n = 0; n + 1 < taus.size(); ++n) {
-    const Vertex a0 = vertex_at(*a.track, taus[n], a.flattened), a1 = vertex_at(*a.track, taus[n + 1], a.flattened);
-    const Vertex b0 = vertex_at(*b.track, taus[n], b.flattened), b1 = vertex_at(*b.track, taus[n + 1], b.flattened);
+    const Vertex a0 = vertex_at(*a.track, taus[n], a.flattened),
+                 a1 = vertex_at(*a.track, taus[n + 1], a.flattened);
+    const Vertex b0 = vertex_at(*b.track, taus[n], b.flattened),
+                 b1 = vertex_at(*b.track, taus[n + 1], b.flattened);
     for (double xi : kGauss) {
       for (double u : kGauss) {
         SurgeSurfacePoint g;
@@ -111,7 +114,8 @@ void add_patches(const Side& a, const Side& b, std::vector<SurgeSurfacePoint>& o
         g.n1_area = 0.25 * (y_xi * z_u - z_xi * y_u);
         // psi = sum of the vertex values with the bilinear weights; d psi/dx = (psi_b - psi_a)/dx at u.
         const auto add = [&](const Vertex& v, double value, double slope) {
-          for (const OffsetWeight& w : v.weights) g.weights.push_back({w.strip, w.offset, w.value * value, w.value * slope});
+          for (const OffsetWeight& w : v.weights)
+            g.weights.push_back({w.strip, w.offset, w.value * value, w.value * slope});
         };
         add(a0, w00, -(1 - u) / dx);
         add(a1, w01, -u / dx);
@@ -153,7 +157,8 @@ SurgeSurface surge_surface(const Hull& hull, double origin_from_fp, bool transom
   return surface;
 }
 
-cd heave_diffraction_factor(const std::vector<Panel>& panels, const Eigen::VectorXcd& psi_heave, const IncidentWave& wave) {
+cd heave_diffraction_factor(const std::vector<Panel>& panels, const Eigen::VectorXcd& psi_heave,
+                            const IncidentWave& wave) {
   const double k = wave.wavenumber, ratio = k > 0.0 ? wave.ky / k : 0.0;
   cd numerator = 0.0, denominator = 0.0;
   for (std::size_t i = 0; i < panels.size(); ++i) {
@@ -168,17 +173,19 @@ cd heave_diffraction_factor(const std::vector<Panel>& panels, const Eigen::Vecto
 }
 
 SurgeCoupling surge_coupling(const SurgeSurface& surface, const SectionTable& table,
-                             const std::vector<SectionState>& sections, const IncidentWave& wave, double density,
-                             double inflow_speed) {
+                             const std::vector<SectionState>& sections, const IncidentWave& wave,
+                             double density, double inflow_speed) {
   const double omega = wave.encounter_frequency;
   if (omega == 0.0) throw NumericalError("surge_coupling: the encounter frequency is zero");
-  if (sections.size() != table.section_count()) throw ModelError("surge surface", "one section state per strip is needed");
+  if (sections.size() != table.section_count())
+    throw ModelError("surge surface", "one section state per strip is needed");
   const cd iw(0.0, omega);
   const double w = inflow_speed;
   // -i omega_0 E_s: the diffraction potential per unit psi_3 of each section (docs/theory/surge.md §5).
   std::vector<cd> diffraction(sections.size());
   for (std::size_t s = 0; s < sections.size(); ++s)
-    diffraction[s] = cd(0.0, -wave.wave_frequency) * heave_diffraction_factor(table.panels(s), sections[s].psi_heave, wave);
+    diffraction[s] = cd(0.0, -wave.wave_frequency) *
+                     heave_diffraction_factor(table.panels(s), sections[s].psi_heave, wave);
 
   SurgeCoupling out;
   for (const SurgeSurfacePoint& g : surface.points) {

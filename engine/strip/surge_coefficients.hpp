@@ -49,13 +49,14 @@ struct SurgeCoupling {
 // `sections` are the strips' states at the encounter frequency of `wave` (conjugated where it is
 // negative, as in assemble_wavelengths), `table` gives their panels; `inflow_speed` is W_x (+V).
 SurgeCoupling surge_coupling(const SurgeSurface& surface, const SectionTable& table,
-                             const std::vector<SectionState>& sections, const IncidentWave& wave, double density,
-                             double inflow_speed);
+                             const std::vector<SectionState>& sections, const IncidentWave& wave,
+                             double density, double inflow_speed);
 
 // The even part of the 2-D diffraction potential of a section, approximated by -i omega_0 E psi_3
 // with E = int psi_3 (c n3 - (k_y/k) s n2) e^{kz} dl / int psi_3 n3 dl (c, s = cos, sin k_y y), which
-// gives the section's exact heave diffraction force by Green's theorem (docs/theory/surge.md §5). E for one section.
-std::complex<double> heave_diffraction_factor(const std::vector<Panel>& panels, const Eigen::VectorXcd& psi_heave,
-                                              const IncidentWave& wave);
+// gives the section's exact heave diffraction force by Green's theorem (docs/theory/surge.md §5). E for one
+// section.
+std::complex<double> heave_diffraction_factor(const std::vector<Panel>& panels,
+                                              const Eigen::VectorXcd& psi_heave, const IncidentWave& wave);
 
 }  // namespace seasweep::engine

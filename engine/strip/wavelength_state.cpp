@@ -49,8 +49,10 @@ void solve3(const Matrix6cd& equations, const Vector6cd& force, const int (&mode
 
 }  // namespace
 
-std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const SectionTable& table, const Condition& condition,
-                                                  const std::vector<double>& ratios, const WavelengthOptions& options,
+std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const SectionTable& table,
+                                                  const Condition& condition,
+                                                  const std::vector<double>& ratios,
+                                                  const WavelengthOptions& options,
                                                   std::vector<std::string>& warnings) {
   if (table.section_count() != model.spans.size()) {
     throw ModelError("section table", "has " + std::to_string(table.section_count()) + " sections for " +
@@ -80,7 +82,8 @@ std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const
     const double omega = wave.encounter_frequency, omega_nd = std::abs(omega) * omega_scale;
     st.low_frequency = omega_nd < options.low_encounter_frequency;
     if (omega_nd < options.minimum_encounter_frequency) {
-      warnings.push_back("lambda/L = " + message_number(ratios[w]) + ": |omega_e| sqrt(L/g) = " + message_number(omega_nd) + " is below " +
+      warnings.push_back("lambda/L = " + message_number(ratios[w]) +
+                         ": |omega_e| sqrt(L/g) = " + message_number(omega_nd) + " is below " +
                          message_number(options.minimum_encounter_frequency) +
                          "; the speed terms divide by omega_e, so this wavelength is not computed (NaN)");
       continue;
@@ -96,28 +99,35 @@ std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const
         sec.psi_sway = sec.psi_sway.conjugate();
         sec.psi_heave = sec.psi_heave.conjugate();
         sec.psi_roll = sec.psi_roll.conjugate();
-        for (ModePotentials& p : sec.offset_potentials) p = {std::conj(p.sway), std::conj(p.heave), std::conj(p.roll)};
+        for (ModePotentials& p : sec.offset_potentials)
+          p = {std::conj(p.sway), std::conj(p.heave), std::conj(p.roll)};
       }
       coefficients[s] = sec.coefficients;
       wave_sections[s] = {model.spans[s], &table.panels(s), &sec.psi_sway, &sec.psi_heave, &sec.psi_roll};
     }
-    st.radiation = radiation_matrix({model.spans, coefficients, omega, speed, model.transom_strip, model.transom_x});
-    st.radiation(0, 0) = omega * omega * model.surge_added_mass;  // A11 (docs/theory/strip-theory.md §7), B11 = 0
-    st.excitation = wave_excitation({wave_sections, wave, model.density, g, speed, model.transom_strip, model.transom_x,
-                                     model.options.surge_pressure_pitch_moment});
+    st.radiation =
+        radiation_matrix({model.spans, coefficients, omega, speed, model.transom_strip, model.transom_x});
+    st.radiation(0, 0) =
+        omega * omega * model.surge_added_mass;  // A11 (docs/theory/strip-theory.md §7), B11 = 0
+    st.excitation = wave_excitation({wave_sections, wave, model.density, g, speed, model.transom_strip,
+                                     model.transom_x, model.options.surge_pressure_pitch_moment});
     if (model.options.surge == SurgeModel::strip_pressure) {  // the manual's eq. 8 (docs/theory/surge.md)
-      const SurgeCoupling c = surge_coupling(model.surge_surface, table, st.sections, wave, model.density, speed);
+      const SurgeCoupling c =
+          surge_coupling(model.surge_surface, table, st.sections, wave, model.density, speed);
       st.radiation(0, 2) = c.heave;
       st.radiation(0, 4) = c.pitch;
       st.excitation.diffraction(0) = c.diffraction;
     }
     // (-omega^2 M - T + C) eta = F (docs/theory/strip-theory.md §2).
-    st.equations = (-omega * omega * model.mass_matrix).cast<cd>() - st.radiation + model.restoring.cast<cd>();
+    st.equations =
+        (-omega * omega * model.mass_matrix).cast<cd>() - st.radiation + model.restoring.cast<cd>();
   }
   return states;
 }
 
-void solve_vertical(WavelengthState& state) { solve3(state.equations, state.excitation.total(), kVertical, state.eta); }
+void solve_vertical(WavelengthState& state) {
+  solve3(state.equations, state.excitation.total(), kVertical, state.eta);
+}
 
 void solve_lateral(WavelengthState& state, double viscous_roll_damping) {
   Matrix6cd equations = state.equations;

@@ -27,16 +27,16 @@ inline constexpr double kMinimumEncounterFrequency = 1e-3;
 struct WavelengthState {
   double wavelength_ratio = 0.0;
   IncidentWave wave;
-  double speed = 0.0;  // m/s
-  bool computed = false;       // false below the minimum encounter frequency
-  bool low_frequency = false;  // below the validity threshold (flagged)
-  std::vector<SectionState> sections;  // at |omega_e|, potentials conjugated where omega_e < 0
+  double speed = 0.0;                       // m/s
+  bool computed = false;                    // false below the minimum encounter frequency
+  bool low_frequency = false;               // below the validity threshold (flagged)
+  std::vector<SectionState> sections;       // at |omega_e|, potentials conjugated where omega_e < 0
   Matrix6cd radiation = Matrix6cd::Zero();  // T = omega^2 A - i omega B, with the surge A11
   WaveExcitation excitation;                // per unit wave amplitude
   Matrix6cd equations = Matrix6cd::Zero();  // -omega^2 M - T + C, potential roll damping only
   double viscous_roll_damping = 0.0;        // N m s, the B44 added in the lateral solve
   std::vector<double> viscous_roll_damping_per_strip;  // its sectional split (sums to the total), for V4
-  Vector6cd eta = Vector6cd::Zero();        // motions per unit wave amplitude (rotations in rad)
+  Vector6cd eta = Vector6cd::Zero();                   // motions per unit wave amplitude (rotations in rad)
 };
 
 struct WavelengthOptions {
@@ -47,8 +47,10 @@ struct WavelengthOptions {
 // The incident wave and the assembled equations at each wavelength ratio; a wavelength below the
 // minimum encounter frequency is not assembled and a warning is appended. Throws ModelError or
 // NumericalError.
-std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const SectionTable& table, const Condition& condition,
-                                                  const std::vector<double>& wavelength_ratios, const WavelengthOptions& options,
+std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const SectionTable& table,
+                                                  const Condition& condition,
+                                                  const std::vector<double>& wavelength_ratios,
+                                                  const WavelengthOptions& options,
                                                   std::vector<std::string>& warnings);
 
 // Solves the surge-heave-pitch system (docs/theory/strip-theory.md §2) into state.eta; throws NumericalError.

@@ -32,7 +32,8 @@ class ConditionGrid {
     return ((i.hull * headings_ + i.heading) * froude_ + i.froude) * steepness_ + i.steepness;
   }
   ConditionIndex index(std::size_t id) const {
-    if (id >= size()) throw std::out_of_range("condition id " + std::to_string(id) + " >= " + std::to_string(size()));
+    if (id >= size())
+      throw std::out_of_range("condition id " + std::to_string(id) + " >= " + std::to_string(size()));
     ConditionIndex i;
     i.steepness = id % steepness_;
     id /= steepness_;

@@ -10,7 +10,8 @@
 
 namespace seasweep::engine {
 
-std::vector<SectionCell> solve_section_cells(const ShipModel& ship, const CloseFitOptions& options, int threads) {
+std::vector<SectionCell> solve_section_cells(const ShipModel& ship, const CloseFitOptions& options,
+                                             int threads) {
   const SectionTableBuilder builder = section_table_builder(ship, options);
   const std::size_t nf = builder.frequency_count();
   std::vector<SectionCell> cells(builder.section_count() * nf);

@@ -12,6 +12,7 @@ namespace seasweep::engine {
 // cells[section * frequency_count + frequency] of section_table_builder(ship, options), the cells
 // the sweep's flow graph solves (bit-identical: each cell is solved alone). threads 0: all cores.
 // Throws ModelError / NumericalError as the sweep's hull preparation does.
-std::vector<SectionCell> solve_section_cells(const ShipModel& ship, const CloseFitOptions& options, int threads = 0);
+std::vector<SectionCell> solve_section_cells(const ShipModel& ship, const CloseFitOptions& options,
+                                             int threads = 0);
 
 }  // namespace seasweep::engine

@@ -7,8 +7,8 @@
 #include <memory>
 #include <thread>
 
-#include "engine/errors.hpp"
 #include "engine/condition/prepared_hull.hpp"
+#include "engine/errors.hpp"
 
 namespace seasweep::engine {
 namespace {
@@ -44,7 +44,9 @@ struct ResultWork {
   std::shared_ptr<const PreparedHull> prepared_hull;
 };
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 class AtomicSeconds {
  public:
@@ -56,10 +58,12 @@ class AtomicSeconds {
 };
 
 Condition condition_of(const SweepPlan& plan, const ConditionIndex& i) {
-  return {plan.matrix.headings_deg[i.heading], plan.matrix.froude_numbers[i.froude], plan.matrix.wave_steepness[i.steepness]};
+  return {plan.matrix.headings_deg[i.heading], plan.matrix.froude_numbers[i.froude],
+          plan.matrix.wave_steepness[i.steepness]};
 }
 
-ConditionResult failed_result(const SweepPlan& plan, std::size_t id, ConditionStatus status, const std::string& message) {
+ConditionResult failed_result(const SweepPlan& plan, std::size_t id, ConditionStatus status,
+                              const std::string& message) {
   ConditionResult r;
   r.condition_id = id;
   r.condition = condition_of(plan, plan.grid().index(id));
@@ -81,12 +85,16 @@ SweepSummary run_sweep(const SweepPlan& plan, ResultSink& sink, const SweepContr
   for (std::size_t id : plan.conditions) hull_work.at(grid.index(id).hull).ids.push_back(id);
   std::erase_if(hull_work, [](const HullWork& w) { return w.ids.empty(); });
 
-  const int threads = control.threads > 0 ? control.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = control.threads > 0
+                          ? control.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const std::size_t results_in_flight =
       static_cast<std::size_t>(control.results_in_flight > 0 ? control.results_in_flight : 4 * threads);
   std::atomic<bool> sink_failed{false};
   std::exception_ptr sink_error;
-  auto stopping = [&] { return sink_failed.load() || (control.stop_requested && control.stop_requested->load()); };
+  auto stopping = [&] {
+    return sink_failed.load() || (control.stop_requested && control.stop_requested->load());
+  };
   AtomicSeconds section_time, solve_time;
 
   oneapi::tbb::task_arena arena(threads);
@@ -106,7 +114,8 @@ SweepSummary run_sweep(const SweepPlan& plan, ResultSink& sink, const SweepContr
     });
 
     // hull_limiter: at most `hulls_in_flight` section tables alive at once.
-    flow::limiter_node<HullWork> hull_limiter(g, static_cast<std::size_t>(std::max(1, control.hulls_in_flight)));
+    flow::limiter_node<HullWork> hull_limiter(g,
+                                              static_cast<std::size_t>(std::max(1, control.hulls_in_flight)));
 
     // section_tasks (unlimited; bounded by hull_limiter): the hull's (section x frequency) cells in parallel.
     flow::function_node<HullWork, PreparedWork> section_tasks(g, flow::unlimited, [&](const HullWork& w) {
@@ -142,7 +151,8 @@ SweepSummary run_sweep(const SweepPlan& plan, ResultSink& sink, const SweepContr
           section_time.add(seconds_since(t0));
           return out;
         }
-        out.prepared = std::make_shared<const PreparedHull>(make_prepared_hull(ship, builder.assemble(std::move(cells))));
+        out.prepared = std::make_shared<const PreparedHull>(
+            make_prepared_hull(ship, builder.assemble(std::move(cells))));
       } catch (const ModelError& e) {
         out.error = std::string("hull preparation: ") + e.what();
         out.error_status = ConditionStatus::invalid_input;

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "engine/condition/solve_condition.hpp"
 #include "engine/section/close_fit.hpp"
 #include "engine/section/section_table.hpp"
 #include "engine/ship_model.hpp"
-#include "engine/condition/solve_condition.hpp"
 #include "engine/sweep/condition_grid.hpp"
 #include "engine/sweep/result_sink.hpp"
 
@@ -31,7 +31,8 @@ struct SweepPlan {
   // solve_section_cells()); null or absent: the graph solves them. Assembled exactly as the graph's own.
   std::vector<std::shared_ptr<const std::vector<SectionCell>>> section_cells;
   ConditionGrid grid() const {
-    return {hulls.size(), matrix.headings_deg.size(), matrix.froude_numbers.size(), matrix.wave_steepness.size()};
+    return {hulls.size(), matrix.headings_deg.size(), matrix.froude_numbers.size(),
+            matrix.wave_steepness.size()};
   }
 };
 

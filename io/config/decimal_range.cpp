@@ -74,9 +74,11 @@ std::optional<std::pair<Decimal, Decimal>> common_places(Decimal a, Decimal b) {
 }
 
 // start + i step for i < n, all in units of 10^-places, if every value is an exact integer.
-std::optional<std::vector<double>> decimal_values(std::int64_t start, std::int64_t step, long long n, int places) {
+std::optional<std::vector<double>> decimal_values(std::int64_t start, std::int64_t step, long long n,
+                                                  int places) {
   if (n < 1 || step < 0 || (n > 1 && step > kExactInteger / (n - 1))) return std::nullopt;
-  if (std::abs(start) > kExactInteger || std::abs(start + step * (n - 1)) > kExactInteger) return std::nullopt;
+  if (std::abs(start) > kExactInteger || std::abs(start + step * (n - 1)) > kExactInteger)
+    return std::nullopt;
   const double scale = power_of_ten(places);
   std::vector<double> v;
   for (long long i = 0; i < n; ++i) v.push_back(static_cast<double>(start + i * step) / scale);

@@ -47,18 +47,22 @@ std::vector<engine::Station> read_stations(TomlTable& root) {
     auto y = t.numbers("y_m", false);
     auto z = t.numbers("z_m", false);
     if (y.has_value() != z.has_value()) {
-      t.problem(y ? "z_m" : "y_m", "missing; y_m and z_m come together (both absent on the two extreme stations)");
+      t.problem(y ? "z_m" : "y_m",
+                "missing; y_m and z_m come together (both absent on the two extreme stations)");
     } else if (y && y->size() != z->size()) {
-      t.problem("z_m", "has " + std::to_string(z->size()) + " values but y_m has " + std::to_string(y->size()) +
-                           "; expected one z per y");
+      t.problem("z_m", "has " + std::to_string(z->size()) + " values but y_m has " +
+                           std::to_string(y->size()) + "; expected one z per y");
     } else if (y) {
       for (std::size_t i = 0; i < y->size(); ++i) s.offsets.push_back({(*y)[i], (*z)[i]});
     }
     s.kind = engine::classify_contour(s.offsets);
     if (auto kind = t.string("kind", false)) {
-      if (*kind == "surface-piercing") s.kind = engine::SectionKind::surface_piercing;
-      else if (*kind == "submerged") s.kind = engine::SectionKind::submerged;
-      else t.problem("kind", "found '" + *kind + "'; expected \"surface-piercing\" or \"submerged\"");
+      if (*kind == "surface-piercing")
+        s.kind = engine::SectionKind::surface_piercing;
+      else if (*kind == "submerged")
+        s.kind = engine::SectionKind::submerged;
+      else
+        t.problem("kind", "found '" + *kind + "'; expected \"surface-piercing\" or \"submerged\"");
     }
     t.reject_unknown_keys();
     stations.push_back(std::move(s));
@@ -107,7 +111,8 @@ engine::ConditionMatrix read_conditions(TomlTable& root) {
   if (!t) return c;
   c.headings_deg = t->numbers("headings_deg", false).value_or(std::vector<double>{});
   for (double v : c.headings_deg) {
-    if (!(v >= 0.0 && v < 360.0)) t->problem("headings_deg", "found " + toml_number(v) + "; expected headings in [0, 360) degrees");
+    if (!(v >= 0.0 && v < 360.0))
+      t->problem("headings_deg", "found " + toml_number(v) + "; expected headings in [0, 360) degrees");
   }
   c.froude_numbers = t->numbers("froude_numbers", false).value_or(std::vector<double>{});
   c.wave_steepness = t->numbers("wave_steepness", false).value_or(std::vector<double>{});
@@ -137,8 +142,9 @@ engine::AnalysisOptions read_options(TomlTable& root, RollDampingModel& roll_mod
   // (IXAST = NST-2); another would count the stern twice. Omitted: the last section.
   o.transom_section = static_cast<int>(transom.value_or(o.end_terms ? last_section : 0));
   if (o.end_terms && transom && *transom != last_section) {
-    t->problem("transom_section", "found " + std::to_string(*transom) + "; expected " + std::to_string(last_section) +
-                                      ", the last section (end_terms = true; another section would count the stern twice)");
+    t->problem("transom_section",
+               "found " + std::to_string(*transom) + "; expected " + std::to_string(last_section) +
+                   ", the last section (end_terms = true; another section would count the stern twice)");
   }
   o.pressure_sections = to_ints(t->integers("pressure_sections", false).value_or(std::vector<long long>{}));
   o.printed_cuts = to_ints(t->integers("printed_cuts", false).value_or(std::vector<long long>{}));
@@ -150,12 +156,17 @@ engine::AnalysisOptions read_options(TomlTable& root, RollDampingModel& roll_mod
         known = true;
       }
     }
-    if (!known) t->problem("irregular_frequencies", "found '" + *irr + "'; expected \"lid\", \"interpolate\" or \"none\"");
+    if (!known)
+      t->problem("irregular_frequencies",
+                 "found '" + *irr + "'; expected \"lid\", \"interpolate\" or \"none\"");
   }
   if (auto p = t->string("print", false)) {
-    if (*p == "max") o.print = engine::PrintOption::max;
-    else if (*p == "min") o.print = engine::PrintOption::min;
-    else t->problem("print", "found '" + *p + "'; expected \"max\" or \"min\"");
+    if (*p == "max")
+      o.print = engine::PrintOption::max;
+    else if (*p == "min")
+      o.print = engine::PrintOption::min;
+    else
+      t->problem("print", "found '" + *p + "'; expected \"max\" or \"min\"");
   }
   if (auto r = t->string("roll_damping", false)) {
     bool known = false;
@@ -165,7 +176,9 @@ engine::AnalysisOptions read_options(TomlTable& root, RollDampingModel& roll_mod
         known = true;
       }
     }
-    if (!known) t->problem("roll_damping", "found '" + *r + "'; expected \"none\", \"smp-option1\", \"smp-option2\" or \"ikeda\"");
+    if (!known)
+      t->problem("roll_damping",
+                 "found '" + *r + "'; expected \"none\", \"smp-option1\", \"smp-option2\" or \"ikeda\"");
   }
   if (auto g = t->table("frequency_grid", false)) {
     if (auto n = g->integer("count", false)) o.frequency_grid.count = static_cast<int>(*n);
@@ -188,9 +201,12 @@ void read_roll_damping(TomlTable& root, engine::RollDampingInput& r) {
   r.kinematic_viscosity = t->number("kinematic_viscosity_m2_s", false).value_or(r.kinematic_viscosity);
   r.submerged_length = t->number("submerged_length_m", false).value_or(0.0);
   if (auto f = t->string("flow", false)) {
-    if (*f == "laminar") r.flow = engine::FlowRegime::laminar;
-    else if (*f == "turbulent") r.flow = engine::FlowRegime::turbulent;
-    else t->problem("flow", "found '" + *f + "'; expected \"laminar\" or \"turbulent\"");
+    if (*f == "laminar")
+      r.flow = engine::FlowRegime::laminar;
+    else if (*f == "turbulent")
+      r.flow = engine::FlowRegime::turbulent;
+    else
+      t->problem("flow", "found '" + *f + "'; expected \"laminar\" or \"turbulent\"");
   }
   r.eddy_shape_class = to_ints(t->integers("eddy_shape_class", false).value_or(std::vector<long long>{}));
   r.bilge_radius = t->numbers("bilge_radius_m", false).value_or(std::vector<double>{});
@@ -209,7 +225,8 @@ void read_roll_damping(TomlTable& root, engine::RollDampingInput& r) {
     r.bilge_keel_sections.push_back(s);
   }
   if (auto est = t->numbers("roll_amplitude_estimates_rad", false, true)) {
-    for (double v : *est) r.roll_amplitude_estimates.push_back(std::isnan(v) ? std::nullopt : std::optional<double>(v));
+    for (double v : *est)
+      r.roll_amplitude_estimates.push_back(std::isnan(v) ? std::nullopt : std::optional<double>(v));
   }
   for (TomlTable& p : t->tables("totals_per_froude", false)) {
     r.totals_per_froude.push_back(read_pair(p, "linear_N_m_s", "quadratic_N_m_s2"));
@@ -219,7 +236,8 @@ void read_roll_damping(TomlTable& root, engine::RollDampingInput& r) {
     std::vector<engine::RollDampingPair> row;
     auto lin = station.numbers("linear_percent", true).value_or(std::vector<double>{});
     auto quad = station.numbers("quadratic_percent", true).value_or(std::vector<double>{});
-    if (lin.size() != quad.size()) station.problem("quadratic_percent", "expected as many values as linear_percent");
+    if (lin.size() != quad.size())
+      station.problem("quadratic_percent", "expected as many values as linear_percent");
     for (std::size_t i = 0; i < std::min(lin.size(), quad.size()); ++i) row.push_back({lin[i], quad[i]});
     station.reject_unknown_keys();
     r.percentages.push_back(row);
@@ -239,7 +257,8 @@ engine::ShipModel read_hull_toml_text(std::string_view text, const std::string& 
   }
   const std::string name = root.string("name", true).value_or("");
   const std::string title = root.string("title", false).value_or("");
-  for (const auto& [key, text] : {std::pair<const char*, const std::string&>{"name", name}, {"title", title}}) {
+  for (const auto& [key, text] :
+       {std::pair<const char*, const std::string&>{"name", name}, {"title", title}}) {
     if (auto c = control_character(text)) root.problem(key, "holds " + *c + "; expected printable text");
   }
   const double lpp = root.number("lpp_m", true).value_or(0.0);
@@ -260,17 +279,22 @@ engine::ShipModel read_hull_toml_text(std::string_view text, const std::string& 
 
   try {
     // The strip-ends switch shapes the hull's strips, which the motions and the loads share.
-    engine::Hull hull = engine::Hull(name, lpp, beam, std::move(stations), rho, g).with_strip_ends(model.strip_ends);
-    engine::ShipModel ship{title, std::move(hull), std::move(mass), std::move(roll), std::move(conditions), std::move(options), model,
-                          std::move(points)};
-    engine::compute_hydrostatics(ship.hull, ship.mass, ship.model);  // validates the mass data, the beam and GM before any work
+    engine::Hull hull =
+        engine::Hull(name, lpp, beam, std::move(stations), rho, g).with_strip_ends(model.strip_ends);
+    engine::ShipModel ship{title,           std::move(hull),       std::move(mass),
+                           std::move(roll), std::move(conditions), std::move(options),
+                           model,           std::move(points)};
+    engine::compute_hydrostatics(ship.hull, ship.mass,
+                                 ship.model);  // validates the mass data, the beam and GM before any work
     return ship;
   } catch (const engine::ModelError& e) {
     throw ConfigError(file_name + ": " + e.what());
   }
 }
 
-engine::ShipModel read_hull_toml(const std::string& path) { return read_hull_toml_text(read_text_file(path), path); }
+engine::ShipModel read_hull_toml(const std::string& path) {
+  return read_hull_toml_text(read_text_file(path), path);
+}
 
 namespace {
 
@@ -386,7 +410,8 @@ std::string write_hull_toml(const engine::ShipModel& m) {
   }
   for (const engine::RollDampingPair& p : r.totals_per_froude) {
     o << "\n[[viscous_roll_damping.totals_per_froude]]\n";
-    o << "linear_N_m_s = " << toml_number(p.linear) << "\nquadratic_N_m_s2 = " << toml_number(p.quadratic) << "\n";
+    o << "linear_N_m_s = " << toml_number(p.linear) << "\nquadratic_N_m_s2 = " << toml_number(p.quadratic)
+      << "\n";
   }
   for (const auto& row : r.percentages) {
     std::vector<double> lin, quad;
@@ -410,7 +435,8 @@ std::string write_hull_toml(const engine::ShipModel& m) {
       z.push_back(p.z);
     }
     if (s.kind != engine::classify_contour(s.offsets)) {
-      o << "kind = " << quoted(s.kind == engine::SectionKind::submerged ? "submerged" : "surface-piercing") << "\n";
+      o << "kind = " << quoted(s.kind == engine::SectionKind::submerged ? "submerged" : "surface-piercing")
+        << "\n";
     }
     o << "y_m = " << numbers(y) << "\n";
     o << "z_m = " << numbers(z) << "\n";

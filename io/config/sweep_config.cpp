@@ -37,7 +37,8 @@ std::vector<std::string> expand(const std::string& pattern) {
 }
 
 std::string axis_limit() {
-  return "at most " + std::to_string(kMaxAxisValues) + " values per axis (kMaxAxisValues, docs/sweep-config.md \"Limits\")";
+  return "at most " + std::to_string(kMaxAxisValues) +
+         " values per axis (kMaxAxisValues, docs/sweep-config.md \"Limits\")";
 }
 
 // A list of numbers, or a range table {start, stop, step} or {start, stop, count} (stop included).
@@ -57,7 +58,8 @@ std::vector<double> read_axis(TomlTable& t, const std::string& key, bool positiv
       if (!(*step > 0.0) || !(*stop >= *start)) {
         r->problem("step", "expected step > 0 and stop >= start");
       } else if (const double n = std::floor((*stop - *start) / *step + 1e-9) + 1.0; !(n <= kMaxAxisValues)) {
-        r->problem("step", "found step = " + toml_number(*step) + ", which gives " + toml_number(n) + " values; expected " + axis_limit());
+        r->problem("step", "found step = " + toml_number(*step) + ", which gives " + toml_number(n) +
+                               " values; expected " + axis_limit());
       } else {
         v = range_by_step(*start, *stop, *step);
       }
@@ -86,9 +88,12 @@ std::vector<double> read_axis(TomlTable& t, const std::string& key, bool positiv
 
 const char* treatment_name(engine::IrregularFrequencyMode t) {
   switch (t) {
-    case engine::IrregularFrequencyMode::lid: return "lid";
-    case engine::IrregularFrequencyMode::interpolate: return "interpolate";
-    case engine::IrregularFrequencyMode::none: return "none";
+    case engine::IrregularFrequencyMode::lid:
+      return "lid";
+    case engine::IrregularFrequencyMode::interpolate:
+      return "interpolate";
+    case engine::IrregularFrequencyMode::none:
+      return "none";
   }
   return "lid";
 }
@@ -101,12 +106,17 @@ void check_hull_outputs(const SweepConfig& c, TomlProblems& problems) {
                    "); hull names must be unique in a sweep (rename a file or a TOML `name`)");
     }
     if (c.outputs.loads && std::holds_alternative<engine::WholeShipMass>(h.ship.model.mass)) {
-      problems.add(h.file + ": hull '" + h.name + "': outputs.loads needs sectional mass data (Data Card Sets 10-14, IT = 0; "
-                   "[mass] kind = \"sectional\" in TOML); this hull has whole-ship mass only (Data Card Set 9)");
+      problems.add(
+          h.file + ": hull '" + h.name +
+          "': outputs.loads needs sectional mass data (Data Card Sets 10-14, IT = 0; "
+          "[mass] kind = \"sectional\" in TOML); this hull has whole-ship mass only (Data Card Set 9)");
     }
-    if (const auto n = h.ship.model.options.frequency_grid.count; n && !c.frequency_count && *n > kMaxFrequencyCount) {
-      problems.add(h.file + ": hull '" + h.name + "': " + std::to_string(*n) + " grid frequencies (Data Card Set 21 NFR; "
-                   "options.frequency_count in TOML); expected at most " + std::to_string(kMaxFrequencyCount) +
+    if (const auto n = h.ship.model.options.frequency_grid.count;
+        n && !c.frequency_count && *n > kMaxFrequencyCount) {
+      problems.add(h.file + ": hull '" + h.name + "': " + std::to_string(*n) +
+                   " grid frequencies (Data Card Set 21 NFR; "
+                   "options.frequency_count in TOML); expected at most " +
+                   std::to_string(kMaxFrequencyCount) +
                    " (kMaxFrequencyCount, docs/sweep-config.md \"Limits\")");
     }
     // Option 2's totals B2, B3 are per Froude number of the hull file (Set 32), matched exactly as
@@ -118,13 +128,16 @@ void check_hull_outputs(const SweepConfig& c, TomlProblems& problems) {
       for (double fn : own) listed += (listed.empty() ? "" : ", ") + toml_number(fn);
       for (double fn : c.matrix.froude_numbers) {
         if (std::find(own.begin(), own.end(), fn) != own.end()) continue;
-        problems.add(h.file + ": hull '" + h.name + "': viscous roll damping Option 2 (IDAMP = 2; roll_damping = \"smp-option2\" in "
-                     "TOML) gives B2, B3 per Froude number of the hull file (Data Card Sets 19 and 32: Fn = " + listed +
-                     "); the sweep's Froude number " + toml_number(fn) + " is not one of them");
+        problems.add(
+            h.file + ": hull '" + h.name +
+            "': viscous roll damping Option 2 (IDAMP = 2; roll_damping = \"smp-option2\" in "
+            "TOML) gives B2, B3 per Froude number of the hull file (Data Card Sets 19 and 32: Fn = " +
+            listed + "); the sweep's Froude number " + toml_number(fn) + " is not one of them");
       }
     }
     if (c.outputs.pressures && h.ship.model.options.pressure_sections.empty()) {
-      problems.add(h.file + ": hull '" + h.name + "': outputs.pressures needs the sections to evaluate (Data Card Set 29 STPR; "
+      problems.add(h.file + ": hull '" + h.name +
+                   "': outputs.pressures needs the sections to evaluate (Data Card Set 29 STPR; "
                    "options.pressure_sections in TOML); none are given");
     }
   }
@@ -141,7 +154,9 @@ SweepConfig read_sweep_config(const std::string& path) {
   TomlProblems problems(path);
   TomlTable root(doc, "", problems);
   const fs::path folder = fs::path(path).parent_path();
-  auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (folder / p).lexically_normal().string(); };
+  auto resolve = [&](const std::string& p) {
+    return fs::path(p).is_absolute() ? p : (folder / p).lexically_normal().string();
+  };
 
   std::vector<std::string> hull_patterns;
   std::optional<double> density;
@@ -152,11 +167,14 @@ SweepConfig read_sweep_config(const std::string& path) {
                              "); the default store is NAME.h5 next to the config");
     }
     hull_patterns = s->strings("hulls", false).value_or(std::vector<std::string>{});
-    if (hull_patterns.empty()) s->problem("hulls", "missing or empty; expected the hull files (decks or TOML, globs allowed)");
+    if (hull_patterns.empty())
+      s->problem("hulls", "missing or empty; expected the hull files (decks or TOML, globs allowed)");
     const std::string store = s->string("store", false).value_or(c.name + ".h5");
     c.store = resolve(store);
     if (store.empty()) {
-      s->problem("store", "is empty; expected the store file (relative to the config's folder): every sweep is stored");
+      s->problem(
+          "store",
+          "is empty; expected the store file (relative to the config's folder): every sweep is stored");
     } else if (auto ctrl = control_character(store)) {
       s->problem("store", "holds " + *ctrl + "; expected a file name");
     } else if (fs::is_directory(c.store)) {
@@ -178,8 +196,10 @@ SweepConfig read_sweep_config(const std::string& path) {
     c.matrix.froude_numbers = read_axis(*m, axis_key(c.user_axes.speed), false);
     for (double fn : c.matrix.froude_numbers) {
       if (fn < 0.0)
-        m->problem(axis_key(c.user_axes.speed), "found " + toml_number(fn) + "; expected " +
-                                                    (c.user_axes.speed == SpeedUnit::froude_number ? "Froude numbers" : "speeds") + " >= 0");
+        m->problem(axis_key(c.user_axes.speed),
+                   "found " + toml_number(fn) + "; expected " +
+                       (c.user_axes.speed == SpeedUnit::froude_number ? "Froude numbers" : "speeds") +
+                       " >= 0");
     }
     c.matrix.wave_steepness = read_axis(*m, "wave_steepness", true);
     c.matrix.wavelength_ratios = read_axis(*m, axis_key(c.user_axes.wavelength), true);
@@ -190,21 +210,24 @@ SweepConfig read_sweep_config(const std::string& path) {
     c.outputs.loads = o->boolean("loads", false).value_or(false);
     c.outputs.pressures = o->boolean("pressures", false).value_or(false);
     c.outputs.coefficients = o->boolean("coefficients", false).value_or(false);
-    if (!c.outputs.motions) o->problem("motions", "motions are always computed and stored; remove the key or set it to true");
+    if (!c.outputs.motions)
+      o->problem("motions", "motions are always computed and stored; remove the key or set it to true");
     o->reject_unknown_keys();
   }
   if (auto n = root.table("numerics", false)) {
     if (auto p = n->integer("panels_per_segment", false)) {
       if (*p < 0 || *p > kMaxPanelsPerSegment) {
         n->problem("panels_per_segment", "found " + std::to_string(*p) + "; expected 0 (automatic) to " +
-                                             std::to_string(kMaxPanelsPerSegment) + " (kMaxPanelsPerSegment)");
+                                             std::to_string(kMaxPanelsPerSegment) +
+                                             " (kMaxPanelsPerSegment)");
       }
       c.section_options.panels_per_segment = static_cast<int>(*p);
     }
     if (auto f = n->integer("frequency_count", false)) {
       if (*f < 4 || *f > kMaxFrequencyCount) {
-        n->problem("frequency_count", "found " + std::to_string(*f) + "; expected 4 to " + std::to_string(kMaxFrequencyCount) +
-                                          " grid frequencies (kMaxFrequencyCount, docs/sweep-config.md \"Limits\")");
+        n->problem("frequency_count",
+                   "found " + std::to_string(*f) + "; expected 4 to " + std::to_string(kMaxFrequencyCount) +
+                       " grid frequencies (kMaxFrequencyCount, docs/sweep-config.md \"Limits\")");
       } else {
         c.frequency_count = static_cast<int>(*f);
       }
@@ -214,12 +237,17 @@ SweepConfig read_sweep_config(const std::string& path) {
                      engine::IrregularFrequencyMode::none}) {
         if (*irr == treatment_name(t)) c.irregular = t;
       }
-      if (!c.irregular) n->problem("irregular_frequencies", "found '" + *irr + "'; expected \"lid\", \"interpolate\" or \"none\"");
+      if (!c.irregular)
+        n->problem("irregular_frequencies",
+                   "found '" + *irr + "'; expected \"lid\", \"interpolate\" or \"none\"");
     }
     if (auto lin = n->string("roll_linearisation", false)) {
-      if (*lin == "smp") c.solve_options.roll_linearisation = engine::RollLinearisation::smp_maximum;
-      else if (*lin == "per-frequency") c.solve_options.roll_linearisation = engine::RollLinearisation::per_frequency;
-      else n->problem("roll_linearisation", "found '" + *lin + "'; expected \"smp\" or \"per-frequency\"");
+      if (*lin == "smp")
+        c.solve_options.roll_linearisation = engine::RollLinearisation::smp_maximum;
+      else if (*lin == "per-frequency")
+        c.solve_options.roll_linearisation = engine::RollLinearisation::per_frequency;
+      else
+        n->problem("roll_linearisation", "found '" + *lin + "'; expected \"smp\" or \"per-frequency\"");
     }
     if (auto tol = n->number("roll_tolerance_deg", false)) {
       if (!(*tol > 0.0)) n->problem("roll_tolerance_deg", "expected a tolerance > 0 degrees");
@@ -228,8 +256,9 @@ SweepConfig read_sweep_config(const std::string& path) {
     if (auto est = n->number("roll_initial_estimate_deg", false)) {
       const double bound = engine::kMaxRollAmplitudeRad * 180.0 / std::numbers::pi;
       if (!(std::isfinite(*est) && *est > 0.0 && *est < bound)) {
-        n->problem("roll_initial_estimate_deg", "found " + toml_number(*est) + "; expected a roll amplitude > 0 and < " +
-                                                     toml_number(bound) + " degrees (the damping models' bound)");
+        n->problem("roll_initial_estimate_deg",
+                   "found " + toml_number(*est) + "; expected a roll amplitude > 0 and < " +
+                       toml_number(bound) + " degrees (the damping models' bound)");
       }
       c.solve_options.roll_initial_estimate = *est * std::numbers::pi / 180.0;
     }
@@ -238,7 +267,8 @@ SweepConfig read_sweep_config(const std::string& path) {
       c.solve_options.roll_max_iterations = static_cast<int>(*it);
     }
     if (auto low = n->number("low_encounter_frequency", false)) {
-      if (!(*low > 0.0)) n->problem("low_encounter_frequency", "expected a threshold > 0 (nondimensional omega_e sqrt(L/g))");
+      if (!(*low > 0.0))
+        n->problem("low_encounter_frequency", "expected a threshold > 0 (nondimensional omega_e sqrt(L/g))");
       c.solve_options.low_encounter_frequency = *low;
     }
     n->reject_unknown_keys();
@@ -249,8 +279,9 @@ SweepConfig read_sweep_config(const std::string& path) {
 
   for (const std::string& pattern : hull_patterns) {
     const std::vector<std::string> files = expand(resolve(pattern));
-    if (files.empty()) problems.add("sweep.hulls: '" + pattern + "' matches no file (paths are relative to " +
-                                    (folder.empty() ? std::string(".") : folder.string()) + ")");
+    if (files.empty())
+      problems.add("sweep.hulls: '" + pattern + "' matches no file (paths are relative to " +
+                   (folder.empty() ? std::string(".") : folder.string()) + ")");
     for (const std::string& f : files) {
       if (auto problem = input_file_problem(f)) {
         problems.add("hull file: " + f + ": " + *problem);
@@ -258,7 +289,8 @@ SweepConfig read_sweep_config(const std::string& path) {
       }
       try {
         const std::string hash = sha256_file(f);
-        for (LoadedShip& s : load_hull_file(f, density)) c.hulls.push_back({s.model.hull.name(), f, hash, std::move(s)});
+        for (LoadedShip& s : load_hull_file(f, density))
+          c.hulls.push_back({s.model.hull.name(), f, hash, std::move(s)});
       } catch (const std::exception& e) {
         problems.add(std::string("hull file: ") + e.what());
       }
@@ -277,23 +309,30 @@ SweepConfig single_file_config(const std::string& hull_file, std::optional<doubl
   c.sha256 = sha256_hex(c.text);
   c.name = fs::path(hull_file).stem().string();
   const std::string hash = c.sha256;
-  for (LoadedShip& s : load_hull_file(hull_file, water_density)) c.hulls.push_back({s.model.hull.name(), hull_file, hash, std::move(s)});
+  for (LoadedShip& s : load_hull_file(hull_file, water_density))
+    c.hulls.push_back({s.model.hull.name(), hull_file, hash, std::move(s)});
   TomlProblems problems(hull_file);
   for (const SweepHull& h : c.hulls) {
     const engine::ConditionMatrix& m = h.ship.model.conditions;
-    if (m.headings_deg.empty() || m.froude_numbers.empty() || m.wave_steepness.empty() || m.wavelength_ratios.empty()) {
-      problems.add(h.name + ": no conditions to run; the file lacks headings, Froude numbers, wave steepnesses or wavelength "
-                   "ratios (Data Card Sets 16-20; [conditions] in TOML)");
-    } else if (const std::size_t most = std::max({m.headings_deg.size(), m.froude_numbers.size(), m.wave_steepness.size(),
-                                                   m.wavelength_ratios.size()});
+    if (m.headings_deg.empty() || m.froude_numbers.empty() || m.wave_steepness.empty() ||
+        m.wavelength_ratios.empty()) {
+      problems.add(
+          h.name +
+          ": no conditions to run; the file lacks headings, Froude numbers, wave steepnesses or wavelength "
+          "ratios (Data Card Sets 16-20; [conditions] in TOML)");
+    } else if (const std::size_t most = std::max({m.headings_deg.size(), m.froude_numbers.size(),
+                                                  m.wave_steepness.size(), m.wavelength_ratios.size()});
                most > kMaxAxisValues) {
-      problems.add(h.name + ": a condition axis (Data Card Sets 16-20; [conditions] in TOML) has " + std::to_string(most) +
-                   " values; expected at most " + std::to_string(kMaxAxisValues) + " (kMaxAxisValues, docs/sweep-config.md \"Limits\")");
+      problems.add(h.name + ": a condition axis (Data Card Sets 16-20; [conditions] in TOML) has " +
+                   std::to_string(most) + " values; expected at most " + std::to_string(kMaxAxisValues) +
+                   " (kMaxAxisValues, docs/sweep-config.md \"Limits\")");
     } else if (&h == &c.hulls.front()) {
       c.matrix = m;
     } else if (!(m == c.matrix)) {
-      problems.add(h.name + ": its conditions differ from the first ship's; one store holds one condition matrix, so run "
-                   "such ships from a sweep config or from separate files");
+      problems.add(
+          h.name +
+          ": its conditions differ from the first ship's; one store holds one condition matrix, so run "
+          "such ships from a sweep config or from separate files");
     }
   }
   // A file's own Set 23 (ML = 2, IPRES = 1) asks for its loads and pressures.

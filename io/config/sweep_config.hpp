@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/condition/solve_condition.hpp"
 #include "engine/section/close_fit.hpp"
 #include "engine/ship_model.hpp"
-#include "engine/condition/solve_condition.hpp"
 #include "io/config/model_table.hpp"
 #include "io/config/sweep_units.hpp"
 #include "io/hull_file.hpp"
@@ -39,10 +39,11 @@ struct SweepConfig {
   SweepOutputs outputs;
   engine::CloseFitOptions section_options;
   engine::SolveOptions solve_options;
-  std::optional<int> frequency_count;                                // overrides each hull's Data Card Set 21 count
-  std::optional<engine::IrregularFrequencyMode> irregular;       // overrides each hull's
+  std::optional<int> frequency_count;                       // overrides each hull's Data Card Set 21 count
+  std::optional<engine::IrregularFrequencyMode> irregular;  // overrides each hull's
   ModelOverrides model;  // [model]: overrides each hull's model switches, key by key
-  std::vector<engine::ShipPointRequest> points;  // [[points]]: added to each hull's, replacing those of the same name
+  std::vector<engine::ShipPointRequest>
+      points;         // [[points]]: added to each hull's, replacing those of the same name
   std::string store;  // resolved relative to the config's folder
 };
 

@@ -22,7 +22,8 @@ void TomlProblems::add(const std::string& message) { lines_.push_back(file_ + ":
 
 void TomlProblems::throw_if_any() const {
   if (lines_.empty()) return;
-  std::string all = std::to_string(lines_.size()) + (lines_.size() == 1 ? " problem" : " problems") + " in " + file_ + ":";
+  std::string all =
+      std::to_string(lines_.size()) + (lines_.size() == 1 ? " problem" : " problems") + " in " + file_ + ":";
   for (const std::string& l : lines_) all += "\n  " + l;
   throw ConfigError(all);
 }
@@ -43,13 +44,20 @@ namespace {
 
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::table: return "a table";
-    default: return "a date or time";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::table:
+      return "a table";
+    default:
+      return "a date or time";
   }
 }
 
@@ -144,7 +152,8 @@ std::optional<std::vector<long long>> TomlTable::integers(const std::string& key
     if (auto v = e.value_exact<int64_t>()) {
       out.push_back(static_cast<long long>(*v));
     } else {
-      problems_.add(e.source(), full_key(key) + "[" + std::to_string(i) + "]", "found " + type_name(e) + "; expected an integer");
+      problems_.add(e.source(), full_key(key) + "[" + std::to_string(i) + "]",
+                    "found " + type_name(e) + "; expected an integer");
       ok = false;
     }
   }
@@ -166,7 +175,8 @@ std::optional<std::vector<std::string>> TomlTable::strings(const std::string& ke
     if (auto v = e.value_exact<std::string>()) {
       out.push_back(*v);
     } else {
-      problems_.add(e.source(), full_key(key) + "[" + std::to_string(i) + "]", "found " + type_name(e) + "; expected a string");
+      problems_.add(e.source(), full_key(key) + "[" + std::to_string(i) + "]",
+                    "found " + type_name(e) + "; expected a string");
     }
   }
   return out;
@@ -189,7 +199,8 @@ std::vector<TomlTable> TomlTable::tables(const std::string& key, bool required) 
   if (!n) return out;
   const toml::array* a = n->as_array();
   if (!a) {
-    problems_.add(n->source(), full_key(key), "found " + type_name(*n) + "; expected an array of tables ([[" + full_key(key) + "]])");
+    problems_.add(n->source(), full_key(key),
+                  "found " + type_name(*n) + "; expected an array of tables ([[" + full_key(key) + "]])");
     return out;
   }
   for (std::size_t i = 0; i < a->size(); ++i) {
@@ -208,7 +219,8 @@ void TomlTable::reject_unknown_keys() {
   for (const auto& [k, v] : table_) {
     const std::string key(k.str());
     if (!used_.count(key)) {
-      problems_.add(k.source().begin.line > 0 ? k.source() : v.source(), full_key(key), "unknown key (misspelt, or not part of this table)");
+      problems_.add(k.source().begin.line > 0 ? k.source() : v.source(), full_key(key),
+                    "unknown key (misspelt, or not part of this table)");
     }
   }
 }
@@ -218,7 +230,8 @@ toml::table parse_toml_text(std::string_view text, const std::string& file_name)
     return toml::parse(text, file_name);
   } catch (const toml::parse_error& e) {
     std::ostringstream s;
-    s << file_name << ":" << e.source().begin.line << ":" << e.source().begin.column << ": TOML syntax error: " << e.description();
+    s << file_name << ":" << e.source().begin.line << ":" << e.source().begin.column
+      << ": TOML syntax error: " << e.description();
     throw ConfigError(s.str());
   }
 }
@@ -226,7 +239,8 @@ toml::table parse_toml_text(std::string_view text, const std::string& file_name)
 std::string read_text_file(const std::string& path) {
   if (auto problem = input_file_problem(path)) throw ConfigError(path + ": " + *problem);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open the file for reading (does it exist, and is it readable?)");
+  if (!in)
+    throw ConfigError(path + ": cannot open the file for reading (does it exist, and is it readable?)");
   std::ostringstream s;
   s << in.rdbuf();
   if (in.bad()) throw ConfigError(path + ": read error");

@@ -1,12 +1,12 @@
 #pragma once
 // Typed, located access to TOML tables: every problem is collected with its file, line and key,
 // and unknown keys are reported, so that a whole file is validated in one pass.
+#include <toml++/toml.h>
+
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 namespace seasweep::io {
 

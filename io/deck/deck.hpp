@@ -146,7 +146,8 @@ struct Ship {
   // Set 32 (idamp = 2): NOB entries each.
   std::vector<double> b2;
   std::vector<double> b3;
-  // Set 33 (ml = 2, idamp = 2, iprcnt = 1): pb2[k][j], pb3[k][j] for section k (NST-2) and Froude number j (NOB).
+  // Set 33 (ml = 2, idamp = 2, iprcnt = 1): pb2[k][j], pb3[k][j] for section k (NST-2) and Froude number j
+  // (NOB).
   std::vector<std::vector<double>> pb2;
   std::vector<std::vector<double>> pb3;
 

@@ -50,11 +50,12 @@ void fit_all(std::vector<double>& values) {
 
 // Rounds every real field of a converted ship to what its card can hold.
 void fit_to_cards(Ship& d) {
-  for (double* v : {&d.ell, &d.beam, &d.tmass, &d.e144, &d.e155, &d.e166, &d.e146, &d.zg, &d.vny, &d.grav, &d.amodl, &d.akell,
-                    &d.beamkl}) {
+  for (double* v : {&d.ell, &d.beam, &d.tmass, &d.e144, &d.e155, &d.e166, &d.e146, &d.zg, &d.vny, &d.grav,
+                    &d.amodl, &d.akell, &d.beamkl}) {
     *v = fit_f10(*v);
   }
-  for (auto* list : {&d.st1, &d.pmas, &d.xmas, &d.ymas, &d.zmas, &d.rrg, &d.hdg, &d.fn, &d.bam, &d.rd, &d.stpr, &d.stld, &d.b2, &d.b3}) {
+  for (auto* list : {&d.st1, &d.pmas, &d.xmas, &d.ymas, &d.zmas, &d.rrg, &d.hdg, &d.fn, &d.bam, &d.rd,
+                     &d.stpr, &d.stld, &d.b2, &d.b3}) {
     fit_all(*list);
   }
   for (auto* table : {&d.y, &d.z, &d.pb2, &d.pb3}) {
@@ -81,29 +82,37 @@ std::string number_text(double v) {
 
 UnitFactors unit_factors(DeckUnits units) {
   switch (units) {
-    case DeckUnits::kFeetTons: return {kFoot, kLongTonForce};
-    case DeckUnits::kMetersNewtons: return {1.0, 1.0};
-    case DeckUnits::kMetersKilonewtons: return {1.0, 1000.0};
+    case DeckUnits::kFeetTons:
+      return {kFoot, kLongTonForce};
+    case DeckUnits::kMetersNewtons:
+      return {1.0, 1.0};
+    case DeckUnits::kMetersKilonewtons:
+      return {1.0, 1000.0};
   }
   return {1.0, 1.0};
 }
 
 UnitSystem unit_system(DeckUnits units) {
   switch (units) {
-    case DeckUnits::kFeetTons: return UnitSystem::feet_long_tons;
-    case DeckUnits::kMetersNewtons: return UnitSystem::meters_newtons;
-    case DeckUnits::kMetersKilonewtons: return UnitSystem::meters_kilonewtons;
+    case DeckUnits::kFeetTons:
+      return UnitSystem::feet_long_tons;
+    case DeckUnits::kMetersNewtons:
+      return UnitSystem::meters_newtons;
+    case DeckUnits::kMetersKilonewtons:
+      return UnitSystem::meters_kilonewtons;
   }
   return UnitSystem::si;
 }
 
-engine::ShipModel ship_from_deck(const Ship& d, const std::string& file, const std::string& name, double water_density) {
+engine::ShipModel ship_from_deck(const Ship& d, const std::string& file, const std::string& name,
+                                 double water_density) {
   const UnitFactors u = unit_factors(d.units);
   const double lpp = d.ell * u.length;
   const double station_length = lpp / 20.0;  // SMP's stations: FP 0, AP 20 (manual III-A.1)
   const auto& first = d.lines.first;
   if (auto c = control_character(name)) {
-    throw InputError(InputLocation{file, 0, 0, "hull name", 0, 0}, "'" + printable(name) + "', which holds " + *c,
+    throw InputError(InputLocation{file, 0, 0, "hull name", 0, 0},
+                     "'" + printable(name) + "', which holds " + *c,
                      "a hull name (the deck's file name) without control characters");
   }
 
@@ -114,7 +123,8 @@ engine::ShipModel ship_from_deck(const Ship& d, const std::string& file, const s
     const bool interior = i > 0 && i + 1 < d.st1.size();
     if (interior) {
       const std::size_t k = i - 1;
-      for (std::size_t j = 0; j < d.y[k].size(); ++j) s.offsets.push_back({d.y[k][j] * u.length, d.z[k][j] * u.length});
+      for (std::size_t j = 0; j < d.y[k].size(); ++j)
+        s.offsets.push_back({d.y[k][j] * u.length, d.z[k][j] * u.length});
       s.kind = engine::classify_contour(s.offsets);
       try {
         engine::validate_contour(s.offsets, s.kind);
@@ -129,8 +139,10 @@ engine::ShipModel ship_from_deck(const Ship& d, const std::string& file, const s
 
   engine::MassModel mass;
   if (d.it != 0) {
-    for (const auto& [v, field] : {std::pair{d.e144, "E144"}, std::pair{d.e155, "E155"}, std::pair{d.e166, "E166"}}) {
-      if (v < 0.0) throw InputError(at(file, first[9], 9, field), number_text(v), "a squared radius ratio >= 0");
+    for (const auto& [v, field] :
+         {std::pair{d.e144, "E144"}, std::pair{d.e155, "E155"}, std::pair{d.e166, "E166"}}) {
+      if (v < 0.0)
+        throw InputError(at(file, first[9], 9, field), number_text(v), "a squared radius ratio >= 0");
     }
     engine::WholeShipMass w;
     w.mass = d.tmass * u.mass();
@@ -139,19 +151,21 @@ engine::ShipModel ship_from_deck(const Ship& d, const std::string& file, const s
     w.yaw_radius = lpp * std::sqrt(d.e166);
     w.product_xz = d.e146 * w.mass * lpp * lpp;
     w.zg = d.zg * u.length;
-    if (!(w.mass > 0.0)) throw InputError(at(file, first[9], 9, "TMASS"), number_text(d.tmass), "a positive total mass");
+    if (!(w.mass > 0.0))
+      throw InputError(at(file, first[9], 9, "TMASS"), number_text(d.tmass), "a positive total mass");
     mass = w;
   } else {
     const std::size_t nmas = d.pmas.size();
     if (nmas != d.st1.size()) {
-      throw InputError(at(file, first[5], 5, "NMAS"), std::to_string(nmas), "NMAS = NST = " + std::to_string(d.st1.size()) + " when IT = 0");
+      throw InputError(at(file, first[5], 5, "NMAS"), std::to_string(nmas),
+                       "NMAS = NST = " + std::to_string(d.st1.size()) + " when IT = 0");
     }
     std::vector<engine::SectionMass> sections(nmas);
     const double reference_x = d.st1.front() * station_length;
     for (std::size_t s = 0; s < nmas; ++s) {
       const std::size_t p = deck_mass_index(s, nmas);
-      sections[s] = {d.pmas[p] * u.mass(), reference_x + d.xmas[p] * u.length, d.ymas[p] * u.length, d.zmas[p] * u.length,
-                     d.rrg[p] * u.length};
+      sections[s] = {d.pmas[p] * u.mass(), reference_x + d.xmas[p] * u.length, d.ymas[p] * u.length,
+                     d.zmas[p] * u.length, d.rrg[p] * u.length};
     }
     mass = sections;
   }
@@ -169,10 +183,12 @@ engine::ShipModel ship_from_deck(const Ship& d, const std::string& file, const s
   r.bilge_keel_length = d.akell * u.length;
   r.bilge_keel_width = d.beamkl * u.length;
   for (const BilgeKeel& b : d.bilge_keel) {
-    r.bilge_keel_sections.push_back({b.rfd * u.length, b.deltad * u.length, b.rkcd * u.length, b.sd * u.length, b.cosphd, b.phid});
+    r.bilge_keel_sections.push_back(
+        {b.rfd * u.length, b.deltad * u.length, b.rkcd * u.length, b.sd * u.length, b.cosphd, b.phid});
   }
   r.roll_amplitude_estimates = d.thmd;
-  for (std::size_t j = 0; j < d.b2.size(); ++j) r.totals_per_froude.push_back({d.b2[j] * u.moment(), d.b3[j] * u.moment()});
+  for (std::size_t j = 0; j < d.b2.size(); ++j)
+    r.totals_per_froude.push_back({d.b2[j] * u.moment(), d.b3[j] * u.moment()});
   for (std::size_t k = 0; k < d.pb2.size(); ++k) {
     std::vector<engine::RollDampingPair> row;
     for (std::size_t j = 0; j < d.pb2[k].size(); ++j) row.push_back({d.pb2[k][j], d.pb3[k][j]});
@@ -182,7 +198,8 @@ engine::ShipModel ship_from_deck(const Ship& d, const std::string& file, const s
   engine::ConditionMatrix c;
   c.headings_deg = d.hdg;
   for (double h : d.hdg) {
-    if (!(h >= 0.0 && h < 360.0)) throw InputError(at(file, first[18], 18, "HDG"), number_text(h), "headings in [0, 360) degrees");
+    if (!(h >= 0.0 && h < 360.0))
+      throw InputError(at(file, first[18], 18, "HDG"), number_text(h), "headings in [0, 360) degrees");
   }
   c.froude_numbers = d.fn;
   for (int v : d.inwstp) c.wave_steepness.push_back(v);
@@ -201,17 +218,20 @@ engine::ShipModel ship_from_deck(const Ship& d, const std::string& file, const s
   o.frequency_grid = {d.nfr, d.omin, d.omax};
   // IRR = 2 asks for SMP's interpolation; IRR = 1 ("none exist") and blank get the lid, which is
   // exact where there are none and removes them where there are (docs/deck-format.md).
-  o.irregular_frequencies = d.irr == 2 ? engine::IrregularFrequencyMode::interpolate : engine::IrregularFrequencyMode::lid;
+  o.irregular_frequencies =
+      d.irr == 2 ? engine::IrregularFrequencyMode::interpolate : engine::IrregularFrequencyMode::lid;
   o.print = d.prntop == "MIN" ? engine::PrintOption::min : engine::PrintOption::max;
 
   const double gravity = d.grav * u.length;
   try {
     engine::Hull hull(name, lpp, d.beam * u.length, std::move(stations), water_density, gravity);
-    engine::ShipModel model{d.title, std::move(hull), std::move(mass), std::move(r), std::move(c), std::move(o), {}, {}};
+    engine::ShipModel model{
+        d.title, std::move(hull), std::move(mass), std::move(r), std::move(c), std::move(o), {}, {}};
     engine::compute_hydrostatics(model.hull, model.mass);  // validates the buoyancy and the mass data
     return model;
   } catch (const engine::ModelError& e) {
-    const bool mass_problem = e.field().find("mass") != std::string::npos || e.field().find("radius") != std::string::npos;
+    const bool mass_problem =
+        e.field().find("mass") != std::string::npos || e.field().find("radius") != std::string::npos;
     const int set = mass_problem ? (d.it != 0 ? 9 : 10) : (e.field() == "stations" ? 6 : 7);
     throw InputError(at(file, first[set], set, e.field()), e.detail(), "valid ship data");
   }
@@ -223,7 +243,8 @@ std::vector<LoadedShip> load_deck_ships(const std::string& path, double water_de
   std::vector<LoadedShip> ships;
   for (std::size_t i = 0; i < deck.ships.size(); ++i) {
     const std::string name = i == 0 ? stem : stem + "-" + std::to_string(i + 1);
-    ships.push_back({ship_from_deck(deck.ships[i], path, name, water_density), unit_system(deck.ships[i].units)});
+    ships.push_back(
+        {ship_from_deck(deck.ships[i], path, name, water_density), unit_system(deck.ships[i].units)});
   }
   return ships;
 }
@@ -233,12 +254,14 @@ Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std
   const engine::Hull& h = m.hull;
   const double station_length = h.lpp() / 20.0;
   auto fail = [&](const std::string& field, const std::string& found, const std::string& expected) {
-    throw InputError(InputLocation{source, 0, 0, field, 0, 0}, found, expected + " to be written as an SMP deck");
+    throw InputError(InputLocation{source, 0, 0, field, 0, 0}, found,
+                     expected + " to be written as an SMP deck");
   };
 
   if (!(m.model == engine::ModelOptions{})) {
-    fail("model", "switches other than the defaults", "the default [model] switches (a deck has no cards for them; "
-                                                      "docs/theory/model-switches.md)");
+    fail("model", "switches other than the defaults",
+         "the default [model] switches (a deck has no cards for them; "
+         "docs/theory/model-switches.md)");
   }
   if (!m.points.empty()) {
     fail("points", std::to_string(m.points.size()) + " [[points]]",
@@ -277,7 +300,8 @@ Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std
     if (w->lcg_from_fp) {
       const double lcb = engine::compute_buoyancy(h).lcb_from_fp;
       if (std::abs(*w->lcg_from_fp - lcb) > 1e-9 * h.lpp()) {
-        fail("mass.lcg_from_fp_m", number_text(*w->lcg_from_fp), "an LCG equal to the LCB " + number_text(lcb) + " m (Data Card Set 9 has no LCG)");
+        fail("mass.lcg_from_fp_m", number_text(*w->lcg_from_fp),
+             "an LCG equal to the LCB " + number_text(lcb) + " m (Data Card Set 9 has no LCG)");
       }
     }
     d.it = 1;
@@ -292,7 +316,8 @@ Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std
   } else {
     const auto& sections = std::get<std::vector<engine::SectionMass>>(m.mass);
     if (sections.size() != h.stations().size()) {
-      fail("mass.sections", std::to_string(sections.size()) + " mass points", "one mass point per station (NMAS = NST = " + std::to_string(h.stations().size()) + ")");
+      fail("mass.sections", std::to_string(sections.size()) + " mass points",
+           "one mass point per station (NMAS = NST = " + std::to_string(h.stations().size()) + ")");
     }
     d.it = 0;
     d.nmas = d.nst;
@@ -314,15 +339,18 @@ Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std
   }
 
   const engine::ConditionMatrix& c = m.conditions;
-  if (c.headings_deg.empty() || c.froude_numbers.empty() || c.wave_steepness.empty() || c.wavelength_ratios.empty()) {
-    fail("conditions", "an empty list", "headings, Froude numbers, wave steepnesses and wavelength ratios (Data Card Sets 16-20)");
+  if (c.headings_deg.empty() || c.froude_numbers.empty() || c.wave_steepness.empty() ||
+      c.wavelength_ratios.empty()) {
+    fail("conditions", "an empty list",
+         "headings, Froude numbers, wave steepnesses and wavelength ratios (Data Card Sets 16-20)");
   }
   d.nok = static_cast<int>(c.wavelength_ratios.size());
   d.nob = static_cast<int>(c.froude_numbers.size());
   d.noh = static_cast<int>(c.headings_deg.size());
   d.nwstp = static_cast<int>(c.wave_steepness.size());
   for (double v : c.wave_steepness) {
-    if (v != std::round(v)) fail("conditions.wave_steepness", number_text(v), "integer lambda/H values (INWSTP is an I6 field)");
+    if (v != std::round(v))
+      fail("conditions.wave_steepness", number_text(v), "integer lambda/H values (INWSTP is an I6 field)");
     d.inwstp.push_back(static_cast<int>(v));
   }
   d.hdg = c.headings_deg;
@@ -335,9 +363,15 @@ Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std
   d.omin = o.frequency_grid.min_nondimensional;
   d.omax = o.frequency_grid.max_nondimensional;
   switch (o.irregular_frequencies) {
-    case engine::IrregularFrequencyMode::lid: d.irr = std::nullopt; break;
-    case engine::IrregularFrequencyMode::interpolate: d.irr = 2; break;
-    case engine::IrregularFrequencyMode::none: d.irr = 1; break;
+    case engine::IrregularFrequencyMode::lid:
+      d.irr = std::nullopt;
+      break;
+    case engine::IrregularFrequencyMode::interpolate:
+      d.irr = 2;
+      break;
+    case engine::IrregularFrequencyMode::none:
+      d.irr = 1;
+      break;
   }
   d.ml = o.loads ? 2 : 1;
   d.iend = o.end_terms ? 1 : 2;
@@ -346,21 +380,24 @@ Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std
   if (d.ipres == 1) {
     d.stpr.assign(nsec, 0.0);
     for (int k : o.pressure_sections) {
-      if (k < 1 || static_cast<std::size_t>(k) > nsec) fail("options.pressure_sections", std::to_string(k), "section numbers 1.." + std::to_string(nsec));
+      if (k < 1 || static_cast<std::size_t>(k) > nsec)
+        fail("options.pressure_sections", std::to_string(k), "section numbers 1.." + std::to_string(nsec));
       d.stpr[static_cast<std::size_t>(k - 1)] = 1.0;
     }
   }
   if (d.it == 0) {
     d.stld.assign(nsec - 1, 0.0);
     for (int k : o.printed_cuts) {
-      if (k < 1 || static_cast<std::size_t>(k) > nsec - 1) fail("options.printed_cuts", std::to_string(k), "cut numbers 1.." + std::to_string(nsec - 1));
+      if (k < 1 || static_cast<std::size_t>(k) > nsec - 1)
+        fail("options.printed_cuts", std::to_string(k), "cut numbers 1.." + std::to_string(nsec - 1));
       d.stld[static_cast<std::size_t>(k - 1)] = 1.0;
     }
   }
 
   const engine::RollDampingInput& r = m.roll_damping;
   if (r.model == engine::RollDampingModel::ikeda) {
-    fail("options.roll_damping", "\"ikeda\"", "SMP roll damping (Option 1 or 2); Ikeda's method exists only in TOML hulls");
+    fail("options.roll_damping", "\"ikeda\"",
+         "SMP roll damping (Option 1 or 2); Ikeda's method exists only in TOML hulls");
   }
   d.ibilge = r.bilge_keels ? 1 : 2;
   d.vny = r.kinematic_viscosity / (u.length * u.length);
@@ -382,7 +419,9 @@ Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std
     d.iprcnt = r.option2_method;
     if (d.idamp == 2 && d.iprcnt == 0) {
       // Motions only: IPRCNT = 1 without Set 33. Loads need the sectional split.
-      if (d.ml == 2) fail("viscous_roll_damping.option2_method", "0", "1 (Set 33 percentages) or 2 (from Option 1) with loads");
+      if (d.ml == 2)
+        fail("viscous_roll_damping.option2_method", "0",
+             "1 (Set 33 percentages) or 2 (from Option 1) with loads");
       d.iprcnt = 1;
     }
     d.its = r.eddy_shape_class;
@@ -390,15 +429,17 @@ Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std
     d.akell = r.bilge_keel_length / u.length;
     d.beamkl = r.bilge_keel_width / u.length;
     for (const engine::BilgeKeelSection& b : r.bilge_keel_sections) {
-      d.bilge_keel.push_back({b.deadrise / u.length, b.length_on_section / u.length, b.distance_to_cg_axis / u.length,
-                              b.root_girth_from_waterline / u.length, b.cos_angle, b.angle});
+      d.bilge_keel.push_back({b.deadrise / u.length, b.length_on_section / u.length,
+                              b.distance_to_cg_axis / u.length, b.root_girth_from_waterline / u.length,
+                              b.cos_angle, b.angle});
     }
     d.thmd = r.roll_amplitude_estimates;
     for (const engine::RollDampingPair& p : r.totals_per_froude) {
       d.b2.push_back(p.linear / u.moment());
       d.b3.push_back(p.quadratic / u.moment());
     }
-    for (const auto& row : card_set_present(d, 33) ? r.percentages : std::vector<std::vector<engine::RollDampingPair>>{}) {
+    for (const auto& row :
+         card_set_present(d, 33) ? r.percentages : std::vector<std::vector<engine::RollDampingPair>>{}) {
       std::vector<double> a, b;
       for (const auto& p : row) {
         a.push_back(p.linear);
@@ -408,15 +449,24 @@ Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std
       d.pb3.push_back(b);
     }
     if (computes_roll_damping(d)) {
-      if (d.its.size() != nsec) fail("viscous_roll_damping.eddy_shape_class", std::to_string(d.its.size()) + " values", std::to_string(nsec) + " values, one per section (Data Card Set 25)");
-      if (d.rd.size() != nsec) fail("viscous_roll_damping.bilge_radius_m", std::to_string(d.rd.size()) + " values", std::to_string(nsec) + " values, one per section (Data Card Set 26)");
-      if (d.ibilge == 1 && d.bilge_keel.size() != nsec) fail("viscous_roll_damping.bilge_keel_sections", std::to_string(d.bilge_keel.size()) + " rows", std::to_string(nsec) + " rows (Data Card Set 28)");
+      if (d.its.size() != nsec)
+        fail("viscous_roll_damping.eddy_shape_class", std::to_string(d.its.size()) + " values",
+             std::to_string(nsec) + " values, one per section (Data Card Set 25)");
+      if (d.rd.size() != nsec)
+        fail("viscous_roll_damping.bilge_radius_m", std::to_string(d.rd.size()) + " values",
+             std::to_string(nsec) + " values, one per section (Data Card Set 26)");
+      if (d.ibilge == 1 && d.bilge_keel.size() != nsec)
+        fail("viscous_roll_damping.bilge_keel_sections", std::to_string(d.bilge_keel.size()) + " rows",
+             std::to_string(nsec) + " rows (Data Card Set 28)");
       const std::size_t nhf = c.headings_deg.size() * c.froude_numbers.size() * c.wave_steepness.size();
       if (d.thmd.empty()) d.thmd.assign(nhf, std::nullopt);
-      if (d.thmd.size() != nhf) fail("viscous_roll_damping.roll_amplitude_estimates_rad", std::to_string(d.thmd.size()) + " values", std::to_string(nhf) + " values, NOH x NOB x NWSTP (Data Card Set 31)");
+      if (d.thmd.size() != nhf)
+        fail("viscous_roll_damping.roll_amplitude_estimates_rad", std::to_string(d.thmd.size()) + " values",
+             std::to_string(nhf) + " values, NOH x NOB x NWSTP (Data Card Set 31)");
     }
     if (d.idamp == 2 && d.b2.size() != c.froude_numbers.size()) {
-      fail("viscous_roll_damping.totals_per_froude", std::to_string(d.b2.size()) + " entries", "one per Froude number (Data Card Set 32)");
+      fail("viscous_roll_damping.totals_per_froude", std::to_string(d.b2.size()) + " entries",
+           "one per Froude number (Data Card Set 32)");
     }
   }
   fit_to_cards(d);

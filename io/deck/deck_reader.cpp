@@ -633,7 +633,8 @@ Deck read_deck_text(std::string_view text, const std::string& file_name) {
 
 Deck read_deck(const std::string& path) {
   if (auto problem = input_file_problem(path)) {
-    throw InputError(InputLocation{path, 0, 0, "", 0, 0}, "a file that " + *problem, "a readable SMP card deck");
+    throw InputError(InputLocation{path, 0, 0, "", 0, 0}, "a file that " + *problem,
+                     "a readable SMP card deck");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in)

@@ -28,7 +28,8 @@ constexpr const char* kPressureUnit = "1 (per rho g zeta_a)";
 constexpr const char* kPointComponents[engine::kPointMotionComponents] = {
     "x_displacement", "y_displacement", "z_displacement", "x_velocity",    "y_velocity",
     "z_velocity",     "x_acceleration", "y_acceleration", "z_acceleration"};
-constexpr const char* kPointUnits[3] = {"m/m", "m/s per m", "m/s^2 per m"};  // displacement, velocity, acceleration
+constexpr const char* kPointUnits[3] = {"m/m", "m/s per m",
+                                        "m/s^2 per m"};  // displacement, velocity, acceleration
 
 class RowWriter {
  public:
@@ -44,9 +45,9 @@ class RowWriter {
            const char* unit, std::complex<double> v) {
     out_ << prefix_ << format_exact(ratios_[w]) << ',' << value(c_.wave_frequency[w]) << ','
          << value(c_.encounter_frequency[w]) << ',' << static_cast<int>(c_.low_encounter_frequency[w]) << ','
-         << quantity << ',' << component << ',' << location << ',' << (std::isnan(x) ? "" : format_exact(x)) << ','
-         << unit << ',' << value(std::abs(v)) << ',' << value(phase_lag_deg(v)) << ',' << value(v.real()) << ','
-         << value(v.imag()) << ',' << status_ << '\n';
+         << quantity << ',' << component << ',' << location << ',' << (std::isnan(x) ? "" : format_exact(x))
+         << ',' << unit << ',' << value(std::abs(v)) << ',' << value(phase_lag_deg(v)) << ','
+         << value(v.real()) << ',' << value(v.imag()) << ',' << status_ << '\n';
     ++rows_;
   }
   std::size_t rows() const { return rows_; }
@@ -132,8 +133,9 @@ CsvExportSummary write_csv_export(const StoreReader& reader, const std::string& 
             const std::string& roles = hull.point_roles[p];
             if (roles.find("motion") != std::string::npos) {
               for (int k = 0; k < engine::kPointMotionComponents; ++k) {
-                rows.row(w, "point_motion", kPointComponents[k], csv_text(hull.point_name[p]), hull.point_x[p],
-                         kPointUnits[k / 3], c.point_motion[(w * np + p) * engine::kPointMotionComponents + k]);
+                rows.row(w, "point_motion", kPointComponents[k], csv_text(hull.point_name[p]),
+                         hull.point_x[p], kPointUnits[k / 3],
+                         c.point_motion[(w * np + p) * engine::kPointMotionComponents + k]);
               }
             }
             if (roles.find("relative") != std::string::npos) {

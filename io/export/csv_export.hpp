@@ -16,7 +16,7 @@ namespace seasweep::io {
 extern const char* const kCsvExportColumns;
 
 struct CsvExportOptions {
-  std::string hull;  // empty: every hull
+  std::string hull;   // empty: every hull
   int precision = 0;  // significant digits of the values; 0: the shortest text that reads back exactly
 };
 

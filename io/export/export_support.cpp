@@ -97,7 +97,8 @@ std::string format_significant(double value, int digits) {
   if (digits <= 0) return format_exact(value);
   if (std::isnan(value)) return "nan";
   char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, std::min(digits, 17));
+  const auto r =
+      std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, std::min(digits, 17));
   return std::string(buf, r.ptr);
 }
 
@@ -115,7 +116,9 @@ std::string format_round_trip(double value) {
 }
 
 std::string csv_text(const std::string& text) {
-  const std::string cell = !text.empty() && std::string_view("=+-@\t\r").find(text.front()) != std::string_view::npos ? "'" + text : text;
+  const std::string cell =
+      !text.empty() && std::string_view("=+-@\t\r").find(text.front()) != std::string_view::npos ? "'" + text
+                                                                                                 : text;
   if (cell.find_first_of(",\"\r\n") == std::string::npos) return cell;
   std::string out = "\"";
   for (char c : cell) out += c == '"' ? std::string("\"\"") : std::string(1, c);

@@ -51,7 +51,6 @@ double hull_attribute(const HullInfo& hull, const std::string& name, double fall
 // committed with NaN data).
 bool holds_data(const StoredCondition& c);
 
-
 // The shortest text that reads back as the same double (std::to_chars: 0.15, not
 // 0.14999999999999999), and "nan" for any NaN.
 std::string format_exact(double value);

@@ -105,8 +105,8 @@ std::vector<RaoTableFile> make_rao_tables(const StoreReader& reader, const std::
         file.hull = hull.name;
         file.froude_number = spec.froude_numbers[f];
         file.wave_steepness = spec.wave_steepness[s];
-        file.file_name = group_name(hull.name) + "_Fn" + format_round_trip(file.froude_number) + "_steepness" +
-                         format_round_trip(file.wave_steepness) + ".txt";
+        file.file_name = group_name(hull.name) + "_Fn" + format_round_trip(file.froude_number) +
+                         "_steepness" + format_round_trip(file.wave_steepness) + ".txt";
         const std::string label = "hull '" + hull.name + "', Fn " + format_short(file.froude_number) +
                                   ", lambda/H " + format_short(file.wave_steepness);
         std::string tables;
@@ -141,7 +141,8 @@ std::vector<RaoTableFile> make_rao_tables(const StoreReader& reader, const std::
     for (const std::string& n : notes) why += "\n  " + n;
     throw StoreError(store_path, "/done",
                      "no condition of the selection is committed with data (see `seasweep inspect`); run or "
-                     "resume the sweep first" + why);
+                     "resume the sweep first" +
+                         why);
   }
   return files;
 }

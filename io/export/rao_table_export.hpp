@@ -24,7 +24,8 @@ struct RaoTableFile {
   std::string hull;
   double froude_number = 0.0;
   double wave_steepness = 0.0;
-  std::string file_name;   // "<hull group name>_Fn<Fn>_steepness<lambda/H>.txt", numbers in shortest round-trip form
+  std::string
+      file_name;  // "<hull group name>_Fn<Fn>_steepness<lambda/H>.txt", numbers in shortest round-trip form
   std::size_t tables = 0;  // headings with data
   std::string text;
 };

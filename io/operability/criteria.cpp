@@ -75,7 +75,8 @@ Criteria parse_criteria(const std::string& text, const std::string& file) {
   c.name = root.string("name", true).value_or("");
   for (char ch : c.name)
     if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.')) {
-      root.problem("name", "\"" + c.name + "\" may hold only letters, digits, '_', '-' and '.' (it names a store group)");
+      root.problem("name", "\"" + c.name +
+                               "\" may hold only letters, digits, '_', '-' and '.' (it names a store group)");
       break;
     }
   c.source = root.string("source", false).value_or("");
@@ -98,7 +99,8 @@ Criteria parse_criteria(const std::string& text, const std::string& file) {
     bool known = false;
     for (const auto& [key, name] : kQuantities)
       if (q == name) k.quantity = key, known = true;
-    if (!known && !q.empty()) t.problem("quantity", "\"" + q + "\" is not a criterion; expected one of " + quantity_list());
+    if (!known && !q.empty())
+      t.problem("quantity", "\"" + q + "\" is not a criterion; expected one of " + quantity_list());
     const auto limit = t.number("limit", true);
     if (limit && !(*limit > 0.0)) t.problem("limit", "must be positive");
     k.limit = limit.value_or(0.0);
@@ -106,11 +108,13 @@ Criteria parse_criteria(const std::string& text, const std::string& file) {
       // `stored_point` names a point of the store's [[points]], checked per hull by evaluate_operability.
       const auto stored = t.string("stored_point", false);
       if (stored && t.holds("point")) {
-        t.problem("stored_point", "give either point (the file's [[points]]) or stored_point (the store's), not both");
+        t.problem("stored_point",
+                  "give either point (the file's [[points]]) or stored_point (the store's), not both");
       } else if (stored) {
         k.point = *stored;
         k.stored = true;
-        if (k.point.empty()) t.problem("stored_point", "is empty; expected the name of a point stored with the motions");
+        if (k.point.empty())
+          t.problem("stored_point", "is empty; expected the name of a point stored with the motions");
       } else {
         k.point = t.string("point", true).value_or("");
         bool found = k.point.empty();
@@ -118,8 +122,10 @@ Criteria parse_criteria(const std::string& text, const std::string& file) {
         if (!found) t.problem("point", "\"" + k.point + "\" is not one of the file's [[points]]");
       }
     } else if (known) {
-      if (auto p = t.string("point", false)) t.problem("point", quantity_name(k.quantity) + " takes no point");
-      if (auto p = t.string("stored_point", false)) t.problem("stored_point", quantity_name(k.quantity) + " takes no point");
+      if (auto p = t.string("point", false))
+        t.problem("point", quantity_name(k.quantity) + " takes no point");
+      if (auto p = t.string("stored_point", false))
+        t.problem("stored_point", quantity_name(k.quantity) + " takes no point");
     }
     if (known && is_slamming(k.quantity)) {
       if (auto v = t.number("threshold_velocity_m_s", false)) {
@@ -127,8 +133,10 @@ Criteria parse_criteria(const std::string& text, const std::string& file) {
         k.threshold_velocity = *v;
       }
     }
-    if (known && (k.quantity == CriterionQuantity::slamming_probability ||
-                  k.quantity == CriterionQuantity::deck_wetness_probability) && limit && *limit > 1.0)
+    if (known &&
+        (k.quantity == CriterionQuantity::slamming_probability ||
+         k.quantity == CriterionQuantity::deck_wetness_probability) &&
+        limit && *limit > 1.0)
       t.problem("limit", "a probability must be at most 1");
     t.reject_unknown_keys();
     c.criteria.push_back(k);

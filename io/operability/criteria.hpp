@@ -24,7 +24,7 @@ enum class CriterionQuantity {
   rms_pitch_deg,
   rms_vertical_acceleration_g,
   rms_lateral_acceleration_g,
-  slamming_probability,    // per encounter; the point is on the keel (draft -z)
+  slamming_probability,      // per encounter; the point is on the keel (draft -z)
   deck_wetness_probability,  // per encounter; the point is on the deck edge (freeboard z)
   slamming_per_hour,         // the probability times the relative motion's up-crossings per hour
   deck_wetness_per_hour,
@@ -36,10 +36,10 @@ std::string quantity_name(CriterionQuantity q);
 struct Criterion {
   CriterionQuantity quantity = CriterionQuantity::rms_roll_deg;
   double limit = 0.0;
-  std::string point;                     // the point's name; empty for roll and pitch
-  bool stored = false;                   // `point` names a point of the store ([[points]] of the sweep), not of the file
-  double threshold_velocity = -1.0;      // slamming, m/s at full scale; < 0: Ochi's 0.093 sqrt(g Lpp)
-  std::string label() const;             // e.g. "slamming_probability@bow_keel"
+  std::string point;    // the point's name; empty for roll and pitch
+  bool stored = false;  // `point` names a point of the store ([[points]] of the sweep), not of the file
+  double threshold_velocity = -1.0;  // slamming, m/s at full scale; < 0: Ochi's 0.093 sqrt(g Lpp)
+  std::string label() const;         // e.g. "slamming_probability@bow_keel"
 };
 
 struct Criteria {

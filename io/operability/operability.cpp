@@ -14,7 +14,8 @@ namespace seasweep::io {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-// Ochi's threshold velocity 12 ft/s for a 520 ft ship, Froude-scaled: 0.093 sqrt(g Lpp) (docs/theory/operability.md §4).
+// Ochi's threshold velocity 12 ft/s for a 520 ft ship, Froude-scaled: 0.093 sqrt(g Lpp)
+// (docs/theory/operability.md §4).
 constexpr double kOchiThresholdCoefficient = 0.093;
 
 double attribute(const HullInfo& hull, const std::string& name, const std::string& store_path) {
@@ -42,13 +43,15 @@ struct CriterionPoint {
   std::optional<std::size_t> stored;
 };
 
-CriterionPoint resolve_point(const Criteria& criteria, const Criterion& k, const HullInfo& hull, double lpp, double beam,
-                             double draft, double origin) {
+CriterionPoint resolve_point(const Criteria& criteria, const Criterion& k, const HullInfo& hull, double lpp,
+                             double beam, double draft, double origin) {
   CriterionPoint out;
   if (k.point.empty()) return out;
   if (!k.stored) {
     const CriteriaPoint* p = find_point(criteria, k.point);
-    if (p == nullptr) throw ConfigError(criteria.file + ": criterion point \"" + k.point + "\" is not one of the file's [[points]]");
+    if (p == nullptr)
+      throw ConfigError(criteria.file + ": criterion point \"" + k.point +
+                        "\" is not one of the file's [[points]]");
     out.input = p->resolved(lpp, beam, draft);
     out.at = {out.input.x_from_fp - origin, out.input.y, out.input.z};
     return out;
@@ -57,14 +60,16 @@ CriterionPoint resolve_point(const Criteria& criteria, const Criterion& k, const
   if (it == hull.point_name.end()) {
     std::string names;
     for (const std::string& n : hull.point_name) names += (names.empty() ? "" : ", ") + n;
-    throw ConfigError(criteria.file + ": criterion " + k.label() + ": stored_point \"" + k.point + "\" is not a point stored for hull '" +
-                      hull.name + "' (stored: " + (names.empty() ? "none" : names) + ")");
+    throw ConfigError(criteria.file + ": criterion " + k.label() + ": stored_point \"" + k.point +
+                      "\" is not a point stored for hull '" + hull.name +
+                      "' (stored: " + (names.empty() ? "none" : names) + ")");
   }
   const std::size_t i = static_cast<std::size_t>(it - hull.point_name.begin());
   const std::string role = needs_relative_motion(k.quantity) ? "relative" : "motion";
   if (hull.point_roles[i].find(role) == std::string::npos) {
-    throw ConfigError(criteria.file + ": criterion " + k.label() + " needs the stored point's " + role + " role, but hull '" +
-                      hull.name + "' stores \"" + k.point + "\" with roles \"" + hull.point_roles[i] + "\"");
+    throw ConfigError(criteria.file + ": criterion " + k.label() + " needs the stored point's " + role +
+                      " role, but hull '" + hull.name + "' stores \"" + k.point + "\" with roles \"" +
+                      hull.point_roles[i] + "\"");
   }
   out.stored = i;
   out.at = {hull.point_x[i], hull.point_y[i], hull.point_z[i]};
@@ -81,8 +86,8 @@ CriterionPoint resolve_point(const Criteria& criteria, const Criterion& k, const
 // point off the centreplane, whose image (x, -y) is not stored: there the kinematics of
 // docs/theory/point-motion.md are evaluated from the stored motions, which is what point_motion holds, with
 // the incident wave that relative_motion holds (its relative_motion_wave attribute).
-std::vector<double> transfer_squared(const StoredCondition& sc, const Criterion& k, const CriterionPoint& point,
-                                     bool mirrored, double gravity) {
+std::vector<double> transfer_squared(const StoredCondition& sc, const Criterion& k,
+                                     const CriterionPoint& point, bool mirrored, double gravity) {
   const std::size_t nw = sc.wave_frequency.size();
   std::vector<double> out(nw);
   engine::ShipPoint p = point.at;
@@ -91,9 +96,10 @@ std::vector<double> transfer_squared(const StoredCondition& sc, const Criterion&
     const std::size_t np = sc.relative_motion.size() / std::max<std::size_t>(1, nw), i = *point.stored;
     const int c = k.quantity == CriterionQuantity::rms_vertical_acceleration_g ? 2 : 1;
     for (std::size_t w = 0; w < nw; ++w) {
-      out[w] = needs_relative_motion(k.quantity)
-                   ? std::norm(sc.relative_motion[w * np + i])
-                   : std::norm(sc.point_motion[(w * np + i) * engine::kPointMotionComponents + 6 + c] / gravity);
+      out[w] =
+          needs_relative_motion(k.quantity)
+              ? std::norm(sc.relative_motion[w * np + i])
+              : std::norm(sc.point_motion[(w * np + i) * engine::kPointMotionComponents + 6 + c] / gravity);
     }
     return out;
   }
@@ -104,8 +110,12 @@ std::vector<double> transfer_squared(const StoredCondition& sc, const Criterion&
     const double kw = sc.wavenumber[w];
     const engine::Vector6cd eta = engine::motions_from_stored(stored, kw);
     switch (k.quantity) {
-      case CriterionQuantity::rms_roll_deg: out[w] = std::norm(eta(3) * kRadToDeg); break;
-      case CriterionQuantity::rms_pitch_deg: out[w] = std::norm(eta(4) * kRadToDeg); break;
+      case CriterionQuantity::rms_roll_deg:
+        out[w] = std::norm(eta(3) * kRadToDeg);
+        break;
+      case CriterionQuantity::rms_pitch_deg:
+        out[w] = std::norm(eta(4) * kRadToDeg);
+        break;
       case CriterionQuantity::rms_vertical_acceleration_g:
       case CriterionQuantity::rms_lateral_acceleration_g: {
         const engine::PointMotion m = engine::point_motion(eta, sc.encounter_frequency[w], p);
@@ -137,10 +147,12 @@ double slamming_probability(double draft, double threshold_velocity, double m0r,
   return std::exp(-draft * draft / (2.0 * m0r) - threshold_velocity * threshold_velocity / (2.0 * m2r));
 }
 
-double deck_wetness_probability(double freeboard, double m0r) { return std::exp(-freeboard * freeboard / (2.0 * m0r)); }
+double deck_wetness_probability(double freeboard, double m0r) {
+  return std::exp(-freeboard * freeboard / (2.0 * m0r));
+}
 
-OperabilityResult evaluate_operability(const StoreReader& store, const std::string& store_path, const Criteria& criteria,
-                                       const OperabilityRequest& request) {
+OperabilityResult evaluate_operability(const StoreReader& store, const std::string& store_path,
+                                       const Criteria& criteria, const OperabilityRequest& request) {
   const StoreSpec& spec = store.spec();
   const engine::ConditionGrid grid = spec.grid();
   OperabilityResult result;
@@ -161,11 +173,13 @@ OperabilityResult evaluate_operability(const StoreReader& store, const std::stri
       const bool wet = k.quantity == CriterionQuantity::deck_wetness_probability ||
                        k.quantity == CriterionQuantity::deck_wetness_per_hour;
       if (slam && !(p.z < 0.0))
-        throw ConfigError(criteria.file + ": point \"" + p.name + "\" (z = " + std::to_string(p.z) + " m for hull '" +
-                          hull.name + "') is used for slamming: expected a keel point below the waterline (z < 0)");
+        throw ConfigError(criteria.file + ": point \"" + p.name + "\" (z = " + std::to_string(p.z) +
+                          " m for hull '" + hull.name +
+                          "') is used for slamming: expected a keel point below the waterline (z < 0)");
       if (wet && !(p.z > 0.0))
-        throw ConfigError(criteria.file + ": point \"" + p.name + "\" (z = " + std::to_string(p.z) + " m for hull '" +
-                          hull.name + "') is used for deck wetness: expected a deck point above the waterline (z > 0)");
+        throw ConfigError(criteria.file + ": point \"" + p.name + "\" (z = " + std::to_string(p.z) +
+                          " m for hull '" + hull.name +
+                          "') is used for deck wetness: expected a deck point above the waterline (z > 0)");
       points.push_back(p);
     }
     const double g = spec.gravity;
@@ -187,7 +201,8 @@ OperabilityResult evaluate_operability(const StoreReader& store, const std::stri
         const double speed = spec.froude_numbers[f] * std::sqrt(g * lpp);
         for (std::size_t m = 0; m < grid.headings(); ++m) {
           OperabilityRow row{h, m, f, s, speed, {}, 0.0, -1, {}};
-          const auto dirs = engine::spreading_directions(spec.headings_deg[m], valid_headings, request.spreading);
+          const auto dirs =
+              engine::spreading_directions(spec.headings_deg[m], valid_headings, request.spreading);
           if (dirs.empty()) {
             row.index = std::nan("");
             row.note = request.spreading == 0.0 ? "condition not computed or failed"
@@ -205,23 +220,27 @@ OperabilityResult evaluate_operability(const StoreReader& store, const std::stri
               std::size_t mi = 0;
               while (spec.headings_deg[mi] != d.source_heading_deg) ++mi;
               const StoredCondition& sc = conds[mi];
-              engine::DirectionalTransfer t{sc.wave_frequency, transfer_squared(sc, k, resolved[c], d.mirrored, g),
+              engine::DirectionalTransfer t{sc.wave_frequency,
+                                            transfer_squared(sc, k, resolved[c], d.mirrored, g),
                                             d.direction_deg, d.weight};
               dropped = std::max(dropped, engine::drop_missing(t));
               transfers[c].push_back(std::move(t));
             }
           }
           if (dropped > 0)
-            row.note = std::to_string(dropped) + " wavelength(s) not computed (|omega_e| too small), interpolated across";
+            row.note = std::to_string(dropped) +
+                       " wavelength(s) not computed (|omega_e| too small), interpolated across";
           double worst = -1.0;
           for (std::size_t q = 0; q < request.seas.size(); ++q) {
             std::vector<CriterionValue> values;
             bool all = true;
             for (std::size_t c = 0; c < criteria.criteria.size(); ++c) {
               const Criterion& k = criteria.criteria[c];
-              const engine::ResponseMoments mom = engine::response_moments(transfers[c], request.seas[q], speed, g);
+              const engine::ResponseMoments mom =
+                  engine::response_moments(transfers[c], request.seas[q], speed, g);
               CriterionValue v{0.0, false, mom.m0, mom.m2e};
-              // Up-crossings of the relative motion per hour: 3600 / (2 pi sqrt(m0 / m2)) (docs/theory/operability.md §4).
+              // Up-crossings of the relative motion per hour: 3600 / (2 pi sqrt(m0 / m2))
+              // (docs/theory/operability.md §4).
               const double per_hour = 3600.0 / (2.0 * std::numbers::pi * std::sqrt(mom.m0 / mom.m2e));
               const double vth = k.threshold_velocity >= 0.0 ? k.threshold_velocity
                                                              : kOchiThresholdCoefficient * std::sqrt(g * lpp);
@@ -238,7 +257,8 @@ OperabilityResult evaluate_operability(const StoreReader& store, const std::stri
                 case CriterionQuantity::deck_wetness_per_hour:
                   v.value = per_hour * deck_wetness_probability(points[c].z, mom.m0);
                   break;
-                default: v.value = std::sqrt(mom.m0);
+                default:
+                  v.value = std::sqrt(mom.m0);
               }
               v.pass = v.value <= k.limit;  // NaN fails
               all = all && v.pass;
@@ -259,8 +279,10 @@ OperabilityResult evaluate_operability(const StoreReader& store, const std::stri
     }
   }
   if (usable == 0)
-    throw ConfigError(store_path + ": no condition holds valid data for the operability evaluation (every condition "
-                      "is pending or failed" + std::string(request.spreading > 0 ? ", or too few headings for spreading" : "") + ")");
+    throw ConfigError(store_path +
+                      ": no condition holds valid data for the operability evaluation (every condition "
+                      "is pending or failed" +
+                      std::string(request.spreading > 0 ? ", or too few headings for spreading" : "") + ")");
   return result;
 }
 

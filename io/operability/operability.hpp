@@ -26,11 +26,11 @@ struct CriterionValue {
 
 struct OperabilityRow {
   std::size_t hull = 0, heading = 0, froude = 0, steepness = 0;  // indices into the store's axes
-  double speed = 0.0;                                              // m/s
-  std::vector<std::vector<CriterionValue>> values;                 // [sea][criterion]
-  double index = 0.0;   // sum of the weights of the seas in which every criterion holds
-  int limiting = -1;    // the criterion with the largest value/limit over the seas, -1 if none
-  std::string note;     // why a condition was left out (then index is NaN)
+  double speed = 0.0;                                            // m/s
+  std::vector<std::vector<CriterionValue>> values;               // [sea][criterion]
+  double index = 0.0;  // sum of the weights of the seas in which every criterion holds
+  int limiting = -1;   // the criterion with the largest value/limit over the seas, -1 if none
+  std::string note;    // why a condition was left out (then index is NaN)
 };
 
 struct OperabilityResult {

@@ -9,12 +9,12 @@ namespace seasweep::io {
 
 struct OperabilityPolar {
   std::string title, subtitle;
-  std::vector<double> headings_deg;     // stored (starboard) headings, 0..180
-  std::vector<std::string> ring_labels;  // per speed, inner to outer
+  std::vector<double> headings_deg;        // stored (starboard) headings, 0..180
+  std::vector<std::string> ring_labels;    // per speed, inner to outer
   std::vector<std::vector<double>> index;  // [heading][speed]; NaN: not evaluated
   std::vector<std::vector<int>> limiting;  // [heading][speed]: 1-based criterion number, 0 none
-  std::vector<std::string> criteria;      // legend lines, numbered from 1
-  bool mirror = true;                     // draw the port half as the image of the starboard one
+  std::vector<std::string> criteria;       // legend lines, numbered from 1
+  bool mirror = true;                      // draw the port half as the image of the starboard one
 };
 
 std::string operability_polar_svg(const OperabilityPolar& plot);

@@ -289,7 +289,8 @@ class Report {
     const Units& u = s.u;
     const engine::Hydrostatics h = engine::compute_hydrostatics(hull, m.mass, m.model);
     const double lcb_from_fp = h.origin_from_fp + h.lcb;
-    const engine::MassProperties mp = engine::mass_properties(m.mass, lcb_from_fp, m.model.radii_of_gyration_axis);
+    const engine::MassProperties mp =
+        engine::mass_properties(m.mass, lcb_from_fp, m.model.radii_of_gyration_axis);
     const double g = hull.gravity(), lpp = hull.lpp();
     const std::string L = u.length, F = u.force;
     line();

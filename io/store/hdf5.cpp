@@ -79,16 +79,20 @@ void fail(const Where& where, const std::string& what) {
   if (const std::optional<SystemError> e = system_error_in(stack)) {
     std::string text = what + ": " + e->message + " (errno " + std::to_string(e->code) + ")";
     if (e->code == ENOSPC || e->code == EDQUOT) {
-      text += "; the disk is full: every condition committed before stays valid; free space, then rerun with "
-              "--resume";
+      text +=
+          "; the disk is full: every condition committed before stays valid; free space, then rerun with "
+          "--resume";
     } else if (e->code == EIO) {
       text += "; an I/O error: check the disk; every condition committed before stays valid";
     }
     throw StoreError(where.file, where.path, text);
   }
-  if (stack.find("Fletcher32 checksum") != std::string::npos || stack.find("data error detected by") != std::string::npos) {
-    throw StoreError(where.file, where.path,
-                     what + ": the data on disk are corrupt (a chunk failed its Fletcher32 checksum) [HDF5: " + stack + "]");
+  if (stack.find("Fletcher32 checksum") != std::string::npos ||
+      stack.find("data error detected by") != std::string::npos) {
+    throw StoreError(
+        where.file, where.path,
+        what + ": the data on disk are corrupt (a chunk failed its Fletcher32 checksum) [HDF5: " + stack +
+            "]");
   }
   throw StoreError(where.file, where.path, what + (stack.empty() ? std::string() : " [HDF5: " + stack + "]"));
 }
@@ -340,7 +344,8 @@ std::vector<double> read_doubles_attribute(hid_t obj, const std::string& name, c
   Attribute a(check_id(H5Aopen(obj, name.c_str(), H5P_DEFAULT), where, "H5Aopen"));
   Dataspace space(check_id(H5Aget_space(a.get()), where, "H5Aget_space"));
   std::vector<double> values(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.get())));
-  if (!values.empty()) check(H5Aread(a.get(), H5T_NATIVE_DOUBLE, values.data()), where, ("H5Aread(" + name + ")").c_str());
+  if (!values.empty())
+    check(H5Aread(a.get(), H5T_NATIVE_DOUBLE, values.data()), where, ("H5Aread(" + name + ")").c_str());
   return values;
 }
 

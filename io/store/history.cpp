@@ -99,8 +99,8 @@ std::vector<std::string> history_warnings(const StoreSpec& spec, const std::vect
   if (!versions.empty()) {
     std::string v;
     for (const std::string& x : versions) v += (v.empty() ? "" : ", ") + x;
-    out.push_back("the store mixes SeaSweep versions: created by " + spec.seasweep_version + ", resumed by " + v +
-                  "; conditions computed by different versions may differ");
+    out.push_back("the store mixes SeaSweep versions: created by " + spec.seasweep_version + ", resumed by " +
+                  v + "; conditions computed by different versions may differ");
   }
   if (!configs.empty()) {
     out.push_back("the store mixes sweep configs: " + std::to_string(configs.size()) +

@@ -5,12 +5,12 @@
 //   2026-12-17T03:45:00Z seasweep=0.1.0 resume force=1 config_sha256=<hex> computed=12 conditions=1-5,7
 // `computed=unknown` marks a resume that did not close (killed): which conditions it committed is
 // then not recorded (the done flags still say which conditions hold data).
+#include <hdf5.h>
+
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <hdf5.h>
 
 #include "io/store/schema.hpp"
 

@@ -248,7 +248,8 @@ class Creator {
 
   // A text variable over `dims`, written at creation.
   void string_variable(hid_t loc, const std::string& group, const std::string& name, const std::string& dim,
-                       const std::vector<std::string>& values, const ScaleScope& scope, const std::string& long_name) {
+                       const std::vector<std::string>& values, const ScaleScope& scope,
+                       const std::string& long_name) {
     const h5::Where w{file_, join(group, name)};
     h5::Dataspace space = h5::simple_space({static_cast<hsize_t>(values.size())}, w);
     h5::Datatype type = h5::vlen_string_type();
@@ -658,13 +659,15 @@ void create_hull_table(const OpenStore& store, std::size_t hull_index, const Hul
     add(hull_scope, gpath, n);
   h5::Group g = h5::open_group(store.file(), gpath, {store.path(), gpath});
   const h5::Where w{store.path(), gpath + "/" + partial};
-  if (h5::link_exists(g.get(), partial)) h5::check(H5Ldelete(g.get(), partial.c_str(), H5P_DEFAULT), w, "H5Ldelete");
+  if (h5::link_exists(g.get(), partial))
+    h5::check(H5Ldelete(g.get(), partial.c_str(), H5P_DEFAULT), w, "H5Ldelete");
   HullTable staged = table;
   staged.group = partial;
   Creator creator(store.path(), spec, nullptr);
   creator.create_table(g.get(), gpath, staged, hull_scope, hull_index);
   h5::check(H5Fflush(store.file(), H5F_SCOPE_GLOBAL), w, "H5Fflush");
-  h5::check(H5Lmove(g.get(), partial.c_str(), g.get(), table.group.c_str(), H5P_DEFAULT, H5P_DEFAULT), w, "H5Lmove");
+  h5::check(H5Lmove(g.get(), partial.c_str(), g.get(), table.group.c_str(), H5P_DEFAULT, H5P_DEFAULT), w,
+            "H5Lmove");
 }
 
 StoreSpec read_spec(hid_t file, const std::string& path, std::int64_t schema_version) {
@@ -680,8 +683,9 @@ StoreSpec read_spec(hid_t file, const std::string& path, std::int64_t schema_ver
     const std::int64_t k = h5::read_int_attribute(root.get(), names::kShardIndex, w);
     const std::int64_t n = h5::read_int_attribute(root.get(), names::kShardCount, w);
     if (n < 1 || k < 1 || k > n) {
-      throw StoreError(path, "/", "shard_index " + std::to_string(k) + " / shard_count " + std::to_string(n) +
-                                      " do not name a shard");
+      throw StoreError(path, "/",
+                       "shard_index " + std::to_string(k) + " / shard_count " + std::to_string(n) +
+                           " do not name a shard");
     }
     s.shard_index = static_cast<std::size_t>(k - 1);
     s.shard_count = static_cast<std::size_t>(n);
@@ -691,7 +695,8 @@ StoreSpec read_spec(hid_t file, const std::string& path, std::int64_t schema_ver
   s.wave_steepness = read_doubles(root.get(), "wave_steepness", w);
   s.wavelength_ratios = read_doubles(root.get(), "wavelength_ratio", w);
   for (const char* name : {"speeds_kn", "speeds_m_s", "wave_periods_s", "wave_frequencies_rad_s"}) {
-    if (h5::has_attribute(root.get(), name, w)) s.user_axes.emplace_back(name, h5::read_doubles_attribute(root.get(), name, w));
+    if (h5::has_attribute(root.get(), name, w))
+      s.user_axes.emplace_back(name, h5::read_doubles_attribute(root.get(), name, w));
   }
   const std::vector<std::string> hull_names = read_strings(root.get(), "hull", w);
   h5::Group hulls = h5::open_group(file, names::kHullsGroup, w);
@@ -719,9 +724,9 @@ StoreSpec read_spec(hid_t file, const std::string& path, std::int64_t schema_ver
     }
     h.station_x = read_doubles(g.get(), "station_x", gw);
     if (h5::link_exists(g.get(), "cut_x")) h.cut_x = read_doubles(g.get(), "cut_x", gw);
-    static const VariableDescriptor& sectional_load = *std::find_if(
-        condition_variables().begin(), condition_variables().end(),
-        [](const VariableDescriptor& v) { return v.name == "sectional_load"; });
+    static const VariableDescriptor& sectional_load =
+        *std::find_if(condition_variables().begin(), condition_variables().end(),
+                      [](const VariableDescriptor& v) { return v.name == "sectional_load"; });
     if (h5::link_exists(g.get(), stored_name(sectional_load, schema_version))) loads = true;
     if (h5::link_exists(g.get(), "added_mass")) coefficients = true;
     if (h5::link_exists(g.get(), "pressure")) {
@@ -754,7 +759,8 @@ StoreSpec read_spec(hid_t file, const std::string& path, std::int64_t schema_ver
 }
 
 OpenStore OpenStore::create(const std::string& path, const StoreSpec& spec, bool overwrite,
-                            const std::vector<std::string>* virtual_sources, const std::string& exists_advice) {
+                            const std::vector<std::string>* virtual_sources,
+                            const std::string& exists_advice) {
   h5::silence_error_printing();
   validate_spec(spec, path);
   const h5::Where w{path, "/"};
@@ -840,7 +846,8 @@ OpenStore OpenStore::open(const std::string& path, Access access, const std::str
     if (is <= 0) {
       const std::string stack = h5::take_error_stack();
       if (is == 0) {
-        throw StoreError(path, "", "not an HDF5 file, so not a SeaSweep store; the file was not changed: check the path");
+        throw StoreError(
+            path, "", "not an HDF5 file, so not a SeaSweep store; the file was not changed: check the path");
       }
       throw with_advice("cannot read the file as HDF5 [HDF5: " + stack + "]");
     }
@@ -903,16 +910,16 @@ void OpenStore::open_variables() {
     var.descriptor = &v;
     const std::size_t n = v.placement == Placement::root ? 1 : spec_.hulls.size();
     for (std::size_t h = 0; h < n; ++h) {
-      if (!stored_for_hull(spec_, v, h) || !stored_in_version(v, schema_version_)) {  // an empty slot: present(h) is false
+      if (!stored_for_hull(spec_, v, h) ||
+          !stored_in_version(v, schema_version_)) {  // an empty slot: present(h) is false
         var.datasets.emplace_back();
         var.paths.emplace_back();
         continue;
       }
       const std::string name = stored_name(v, schema_version_);
-      const std::string p =
-          v.placement == Placement::root
-              ? "/" + name
-              : "/" + std::string(names::kHullsGroup) + "/" + group_name(spec_.hulls[h].name) + "/" + name;
+      const std::string p = v.placement == Placement::root ? "/" + name
+                                                           : "/" + std::string(names::kHullsGroup) + "/" +
+                                                                 group_name(spec_.hulls[h].name) + "/" + name;
       h5::Dataset d = h5::open_dataset(file(), p, {path_, p});
       std::vector<hsize_t> expected;
       for (const std::string& dim : full_dims(v)) expected.push_back(dimension_length(spec_, dim, h));

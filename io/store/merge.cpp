@@ -24,7 +24,6 @@ std::string format_number(double x) {
   return s.str();
 }
 
-
 // The spec as merge compares it: without its hull tables (a shard that built no section table
 // for a hull, having none of its conditions or stopping first, comes from the same sweep), its
 // shard (the one thing shards differ in) and the hulls' input paths (stored as given, relative to
@@ -63,16 +62,18 @@ std::vector<std::string> hull_differences(const HullInfo& a, const HullInfo& b) 
   vector_field("point_z", a.point_z, b.point_z);
   if (a.point_name != b.point_name || a.point_roles != b.point_roles) d.push_back("point names or roles");
   for (const NumericAttribute& x : a.attributes) {
-    auto y = std::find_if(b.attributes.begin(), b.attributes.end(), [&](const NumericAttribute& n) { return n.name == x.name; });
+    auto y = std::find_if(b.attributes.begin(), b.attributes.end(),
+                          [&](const NumericAttribute& n) { return n.name == x.name; });
     if (y == b.attributes.end()) {
       d.push_back("attribute " + x.name + " only in the first");
     } else if (!(x == *y)) {
-      d.push_back("attribute " + x.name + " " + format_number(x.value) + " " + x.units + " vs " + format_number(y->value) +
-                  " " + y->units);
+      d.push_back("attribute " + x.name + " " + format_number(x.value) + " " + x.units + " vs " +
+                  format_number(y->value) + " " + y->units);
     }
   }
   for (const NumericAttribute& y : b.attributes) {
-    if (std::none_of(a.attributes.begin(), a.attributes.end(), [&](const NumericAttribute& n) { return n.name == y.name; }))
+    if (std::none_of(a.attributes.begin(), a.attributes.end(),
+                     [&](const NumericAttribute& n) { return n.name == y.name; }))
       d.push_back("attribute " + y.name + " only in the second");
   }
   return d;
@@ -87,7 +88,8 @@ void merge_tables(const std::vector<detail::OpenStore>& stores, const std::vecto
     std::vector<std::size_t> source(tables.size(), 0);
     for (std::size_t s = 1; s < stores.size(); ++s) {
       for (const HullTable& t : stores[s].spec().hulls[h].tables) {
-        auto it = std::find_if(tables.begin(), tables.end(), [&](const HullTable& m) { return m.group == t.group; });
+        auto it = std::find_if(tables.begin(), tables.end(),
+                               [&](const HullTable& m) { return m.group == t.group; });
         if (it == tables.end()) {
           tables.push_back(t);
           source.push_back(s);
@@ -116,15 +118,16 @@ std::vector<std::string> differences(const StoreSpec& a_in, const StoreSpec& b_i
   if (a.loads != b.loads || a.pressures != b.pressures || a.coefficients != b.coefficients)
     d.push_back("stored outputs (load/pressure/coefficients)");
   if (a.hulls.size() != b.hulls.size()) {
-    d.push_back("number of hulls " + std::to_string(a.hulls.size()) + " vs " + std::to_string(b.hulls.size()));
+    d.push_back("number of hulls " + std::to_string(a.hulls.size()) + " vs " +
+                std::to_string(b.hulls.size()));
   } else {
     for (std::size_t h = 0; h < a.hulls.size(); ++h) {
       const HullInfo &x = a.hulls[h], &y = b.hulls[h];
       if (x.name != y.name) {
         d.push_back("hull " + std::to_string(h) + " name '" + x.name + "' vs '" + y.name + "'");
       } else if (x.input_sha256 != y.input_sha256) {
-        d.push_back("hull '" + x.name + "' input_sha256 " + x.input_sha256 + " (" + a_in.hulls[h].input_file + ") vs " +
-                    y.input_sha256 + " (" + b_in.hulls[h].input_file + ")");
+        d.push_back("hull '" + x.name + "' input_sha256 " + x.input_sha256 + " (" + a_in.hulls[h].input_file +
+                    ") vs " + y.input_sha256 + " (" + b_in.hulls[h].input_file + ")");
       } else {
         for (const std::string& f : hull_differences(x, y)) d.push_back("hull '" + x.name + "' " + f);
       }
@@ -133,7 +136,8 @@ std::vector<std::string> differences(const StoreSpec& a_in, const StoreSpec& b_i
   if (a.config_text != b.config_text) d.push_back("config text");
   if (a.seasweep_version != b.seasweep_version)
     d.push_back("seasweep_version " + a.seasweep_version + " vs " + b.seasweep_version);
-  if (a.gravity != b.gravity) d.push_back("gravity " + format_number(a.gravity) + " vs " + format_number(b.gravity));
+  if (a.gravity != b.gravity)
+    d.push_back("gravity " + format_number(a.gravity) + " vs " + format_number(b.gravity));
   if (a.water_density != b.water_density)
     d.push_back("water_density " + format_number(a.water_density) + " vs " + format_number(b.water_density));
   if (d.empty() && !(a == b)) d.push_back("store layout");
@@ -193,7 +197,8 @@ void copy_all(const std::vector<detail::OpenStore>& stores, const std::vector<st
     const detail::OpenStore& from = stores[owner[id]];
     for (std::size_t vi = 0; vi < vars.size(); ++vi) {
       const VariableDescriptor& v = *vars[vi].descriptor;
-      // A shard of the previous schema_version lacks the outputs added since: the merged store keeps their fill.
+      // A shard of the previous schema_version lacks the outputs added since: the merged store keeps their
+      // fill.
       if (!vars[vi].present(c.hull) || !from.variables()[vi].present(c.hull)) continue;
       if (v.scope != Scope::condition) {
         const std::size_t key =

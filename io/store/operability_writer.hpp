@@ -8,11 +8,11 @@
 namespace seasweep::io {
 
 struct OperabilityTable {
-  std::string name;      // the criteria's name: the group's
+  std::string name;  // the criteria's name: the group's
   std::string criteria_file, criteria_source, spectrum;
   double gamma = 0.0, spreading = 0.0;
-  std::vector<std::string> criteria;  // labels, one per criterion
-  std::vector<double> limits;         // per criterion
+  std::vector<std::string> criteria;   // labels, one per criterion
+  std::vector<double> limits;          // per criterion
   std::vector<double> hs, tp, weight;  // per sea state
   // Over (hull, heading, froude_number, wave_steepness) in the store's axis order, row-major:
   std::vector<double> index;     // the operability index (NaN: not evaluated)

@@ -16,7 +16,8 @@ std::vector<std::complex<double>> to_complex(const std::vector<double>& v) {
 }
 
 herr_t collect_dataset(hid_t, const char* name, const H5O_info_t* info, void* data) {
-  if (info->type == H5O_TYPE_DATASET) static_cast<std::vector<std::string>*>(data)->push_back("/" + std::string(name));
+  if (info->type == H5O_TYPE_DATASET)
+    static_cast<std::vector<std::string>*>(data)->push_back("/" + std::string(name));
   return 0;
 }
 
@@ -32,7 +33,8 @@ void read_whole(hid_t file, const std::string& path, const std::string& store) {
   std::size_t n = 1;
   for (hsize_t x : h5::dataset_dims(d.get(), w)) n *= static_cast<std::size_t>(x);
   std::vector<unsigned char> buffer(n * H5Tget_size(t.get()));
-  if (n > 0) h5::check(H5Dread(d.get(), t.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()), w, "H5Dread failed");
+  if (n > 0)
+    h5::check(H5Dread(d.get(), t.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()), w, "H5Dread failed");
 }
 
 }  // namespace
@@ -62,8 +64,8 @@ struct StoreReader::Impl {
       return read();
     } catch (const StoreError& e) {
       throw StoreError(store.path(), "",
-                       "cannot read variable '" + v.descriptor->name + "' of " + condition_label(store.spec(), id) +
-                           ": " + e.what());
+                       "cannot read variable '" + v.descriptor->name + "' of " +
+                           condition_label(store.spec(), id) + ": " + e.what());
     }
   }
 };
@@ -120,8 +122,9 @@ std::vector<double> StoreReader::values(const std::string& variable, std::size_t
     return std::vector<double>(impl_->store.slab_size(*v, c.hull), std::numeric_limits<double>::quiet_NaN());
   }
   if (!v->present(c.hull)) {
-    throw StoreError(impl_->store.path(), "/" + variable,
-                     "hull '" + spec().hulls[c.hull].name + "' stores no '" + variable + "' (it has no [[points]])");
+    throw StoreError(
+        impl_->store.path(), "/" + variable,
+        "hull '" + spec().hulls[c.hull].name + "' stores no '" + variable + "' (it has no [[points]])");
   }
   if (v->descriptor->type == h5::ElementType::text) {
     throw StoreError(impl_->store.path(), v->path(c.hull), "a text variable: use text()");
@@ -137,7 +140,9 @@ std::vector<double> StoreReader::values(const std::string& variable, std::size_t
   return out;
 }
 
-std::vector<std::string> StoreReader::history() const { return read_history(impl_->store.file(), impl_->store.path()); }
+std::vector<std::string> StoreReader::history() const {
+  return read_history(impl_->store.file(), impl_->store.path());
+}
 
 std::vector<std::string> StoreReader::verify() const {
   const detail::OpenStore& store = impl_->store;
@@ -188,7 +193,8 @@ std::string StoreReader::text(const std::string& variable, std::size_t condition
   std::vector<hsize_t> start, count;
   impl_->store.slab(*v, c, start, count);
   return impl_->slab_read(*v, condition_id, [&] {
-    return h5::read_string_slab(v->dataset(c.hull), start, count, {impl_->store.path(), v->path(c.hull)}).at(0);
+    return h5::read_string_slab(v->dataset(c.hull), start, count, {impl_->store.path(), v->path(c.hull)})
+        .at(0);
   });
 }
 

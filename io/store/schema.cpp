@@ -162,7 +162,9 @@ std::vector<VariableDescriptor> make_condition_variables() {
        "",
        "condition status: 0 not computed, 1 ok, 2 ok with warnings, negative failed (-4: roll iteration not "
        "converged, roll-coupled data NaN)",
-       {{"flag_meanings", "roll_not_converged internal_error invalid_input numerical_failure not_computed ok ok_with_warnings"}},
+       {{"flag_meanings",
+         "roll_not_converged internal_error invalid_input numerical_failure not_computed ok "
+         "ok_with_warnings"}},
        {-4.0, -3.0, -2.0, -1.0, 0.0, 1.0, 2.0},
        nullptr,
        [](const ConditionResult& r) { return std::vector<double>{static_cast<double>(r.status)}; },
@@ -210,20 +212,21 @@ std::vector<VariableDescriptor> make_condition_variables() {
   // The equations of motion (ConditionResult): [-omega_e^2 (M + A) + i omega_e B + C] eta = F.
   auto coefficients = [](const StoreSpec& s) { return s.coefficients; };
   const std::vector<std::string> matrix_dims = {"wavelength_ratio", "dof", "dof_j"};
-  t.push_back({"added_mass",
-               Placement::hull_group,
-               Scope::condition,
-               matrix_dims,
-               ElementType::f64,
-               kNaN,
-               "kg, kg m, kg m2 by mode pair",
-               "added mass A_ij at the encounter frequency (force of mode dof per acceleration of mode dof_j), "
-               "with the speed terms, program frame, about the origin",
-               {},
-               {},
-               coefficients,
-               [](const ConditionResult& r) { return r.added_mass; },
-               nullptr});
+  t.push_back(
+      {"added_mass",
+       Placement::hull_group,
+       Scope::condition,
+       matrix_dims,
+       ElementType::f64,
+       kNaN,
+       "kg, kg m, kg m2 by mode pair",
+       "added mass A_ij at the encounter frequency (force of mode dof per acceleration of mode dof_j), "
+       "with the speed terms, program frame, about the origin",
+       {},
+       {},
+       coefficients,
+       [](const ConditionResult& r) { return r.added_mass; },
+       nullptr});
   t.push_back({"damping",
                Placement::hull_group,
                Scope::condition,
@@ -293,7 +296,8 @@ std::vector<VariableDescriptor> make_condition_variables() {
                nullptr});
   // The motions of the hull's [[points]] (docs/theory/point-motion.md), and the added resistance.
   auto points = [](const StoreSpec& s) {
-    return std::any_of(s.hulls.begin(), s.hulls.end(), [](const HullInfo& h) { return !h.point_name.empty(); });
+    return std::any_of(s.hulls.begin(), s.hulls.end(),
+                       [](const HullInfo& h) { return !h.point_name.empty(); });
   };
   t.push_back({"point_motion",
                Placement::hull_group,
@@ -309,34 +313,36 @@ std::vector<VariableDescriptor> make_condition_variables() {
                points,
                [](const ConditionResult& r) { return complex_values(r.point_motion); },
                nullptr});
-  t.push_back({"relative_motion",
-               Placement::hull_group,
-               Scope::condition,
-               {"wavelength_ratio", "point", "complex"},
-               ElementType::f64,
-               kNaN,
-               "m m-1",
-               "vertical motion of the local wave relative to the point per wave amplitude, positive when the "
-               "water rises past the point; NaN for a point without the relative role",
-               {{"relative_motion_wave", "incident"}},
-               {},
-               points,
-               [](const ConditionResult& r) { return complex_values(r.relative_motion); },
-               nullptr});
-  t.push_back({"added_resistance",
-               Placement::root,
-               Scope::condition,
-               {"wavelength_ratio"},
-               ElementType::f64,
-               kNaN,
-               "1",
-               "mean added resistance in regular waves R_aw / (rho g zeta_a^2 B^2 / Lpp), Gerritsma-Beukelman "
-               "radiated energy; NaN in following to quartering seas (heading below 90 or above 270)",
-               {},
-               {},
-               nullptr,
-               [](const ConditionResult& r) { return r.added_resistance; },
-               nullptr});
+  t.push_back(
+      {"relative_motion",
+       Placement::hull_group,
+       Scope::condition,
+       {"wavelength_ratio", "point", "complex"},
+       ElementType::f64,
+       kNaN,
+       "m m-1",
+       "vertical motion of the local wave relative to the point per wave amplitude, positive when the "
+       "water rises past the point; NaN for a point without the relative role",
+       {{"relative_motion_wave", "incident"}},
+       {},
+       points,
+       [](const ConditionResult& r) { return complex_values(r.relative_motion); },
+       nullptr});
+  t.push_back(
+      {"added_resistance",
+       Placement::root,
+       Scope::condition,
+       {"wavelength_ratio"},
+       ElementType::f64,
+       kNaN,
+       "1",
+       "mean added resistance in regular waves R_aw / (rho g zeta_a^2 B^2 / Lpp), Gerritsma-Beukelman "
+       "radiated energy; NaN in following to quartering seas (heading below 90 or above 270)",
+       {},
+       {},
+       nullptr,
+       [](const ConditionResult& r) { return r.added_resistance; },
+       nullptr});
   return t;
 }
 
@@ -408,8 +414,10 @@ std::vector<NumericAttribute> hull_attributes(const engine::Hull& hull, const en
       {"model_pitch_restoring_volume_term", flag(model.pitch_restoring_volume_term), ""},
       {"model_radii_of_gyration_about_origin",
        flag(model.radii_of_gyration_axis == engine::RadiiOfGyrationAxis::origin), ""},
-      {"model_strip_ends_at_extreme_stations", flag(model.strip_ends == engine::StripEnds::extreme_stations), ""},
-      {"model_no_diffraction_speed_terms", flag(model.diffraction_speed_terms == engine::DiffractionSpeedTerms::none), ""},
+      {"model_strip_ends_at_extreme_stations", flag(model.strip_ends == engine::StripEnds::extreme_stations),
+       ""},
+      {"model_no_diffraction_speed_terms",
+       flag(model.diffraction_speed_terms == engine::DiffractionSpeedTerms::none), ""},
       {"model_surge_soding_uncoupled", flag(model.surge == engine::SurgeModel::soding_uncoupled), ""},
   };
 }
@@ -445,8 +453,8 @@ std::string condition_label(const StoreSpec& spec, std::size_t id) {
   };
   const engine::ConditionIndex c = spec.grid().index(id);
   return "condition " + std::to_string(id) + " (hull '" + spec.hulls[c.hull].name + "', heading " +
-         number(spec.headings_deg[c.heading]) + ", Fn " + number(spec.froude_numbers[c.froude]) + ", steepness " +
-         number(spec.wave_steepness[c.steepness]) + ")";
+         number(spec.headings_deg[c.heading]) + ", Fn " + number(spec.froude_numbers[c.froude]) +
+         ", steepness " + number(spec.wave_steepness[c.steepness]) + ")";
 }
 
 void validate_spec(const StoreSpec& spec, const std::string& file) {

@@ -75,7 +75,7 @@ struct HullInfo {
   // ("motion", "relative" or "motion relative"); empty: the hull stores no point variables.
   std::vector<std::string> point_name, point_roles;
   std::vector<double> point_x, point_y, point_z;
-  std::vector<HullTable> tables;                                             // written at creation
+  std::vector<HullTable> tables;  // written at creation
   friend bool operator==(const HullInfo&, const HullInfo&) = default;
 };
 inline bool operator==(const NumericAttribute& a, const NumericAttribute& b) {

@@ -88,8 +88,10 @@ long lock_holder(const std::string& path) {
 
 std::string in_use_message(const std::string& path) {
   const long pid = lock_holder(path);
-  return std::string("the store is in use by ") + (pid > 0 ? "process " + std::to_string(pid) : "another process") +
-         " (it is locked by another process, probably a running sweep or a program reading it); nothing was changed: "
+  return std::string("the store is in use by ") +
+         (pid > 0 ? "process " + std::to_string(pid) : "another process") +
+         " (it is locked by another process, probably a running sweep or a program reading it); nothing was "
+         "changed: "
          "wait for it to finish (or stop it) and retry";
 }
 
@@ -130,11 +132,13 @@ bool holds_no_store(const std::string& path) {
   return in && std::memcmp(signature, "\x89HDF\r\n\x1a\n", sizeof(signature)) == 0;
 }
 
-void publish(const std::string& temp, const std::string& path, bool replace, const std::string& exists_message) {
+void publish(const std::string& temp, const std::string& path, bool replace,
+             const std::string& exists_message) {
   for (int attempt = 0; attempt < kPublishAttempts; ++attempt) {
     Descriptor old(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
     if (old.get() < 0) {
-      if (errno != ENOENT) throw StoreError(path, "", system_error("cannot check whether the existing file is in use"));
+      if (errno != ENOENT)
+        throw StoreError(path, "", system_error("cannot check whether the existing file is in use"));
       if (rename_no_replace(temp, path)) {
         fsync_directory(path);
         return;
@@ -145,7 +149,8 @@ void publish(const std::string& temp, const std::string& path, bool replace, con
     if (!replace) throw StoreError(path, "", exists_message);
     if (!lock_now(old.get())) throw StoreError(path, "", in_use_message(path));
     // The lock is on the file opened above; make sure that is still the one at `path`.
-    struct stat held {}, now {};
+    struct stat held {
+    }, now{};
     if (::fstat(old.get(), &held) != 0 || ::stat(path.c_str(), &now) != 0 || held.st_dev != now.st_dev ||
         held.st_ino != now.st_ino) {
       continue;

@@ -30,6 +30,7 @@ bool holds_no_store(const std::string& path);
 // Renames `temp` to `path` and fsyncs the directory. Where `path` exists: without `replace` a
 // StoreError(path, exists_message); with it, the old file is replaced only while this process
 // holds an exclusive lock on it, and a file another process holds gives in_use_message().
-void publish(const std::string& temp, const std::string& path, bool replace, const std::string& exists_message);
+void publish(const std::string& temp, const std::string& path, bool replace,
+             const std::string& exists_message);
 
 }  // namespace seasweep::io::detail

@@ -216,9 +216,10 @@ StoreWriter StoreWriter::resume(const std::string& path, const ResumeExpectation
   const std::vector<std::string>& mismatches = differences.inputs;
   impl->forced = mismatches;
   if (!expected.seasweep_version.empty() && expected.seasweep_version != spec.seasweep_version) {
-    impl->warnings.push_back("the store was written by SeaSweep " + spec.seasweep_version + " and is resumed by " +
-                             expected.seasweep_version +
-                             ": its conditions will mix results of both versions (recorded in the store's history)");
+    impl->warnings.push_back(
+        "the store was written by SeaSweep " + spec.seasweep_version + " and is resumed by " +
+        expected.seasweep_version +
+        ": its conditions will mix results of both versions (recorded in the store's history)");
   }
   impl->load_state();
   // The record goes in before this writer's first change to the store, so a resume that is

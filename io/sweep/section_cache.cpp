@@ -15,7 +15,8 @@ namespace seasweep::io {
 namespace {
 
 constexpr const char* kMagic = "SEASWEEP-SECTION-CELLS 1";
-constexpr const char* kRebuild = "rebuild it with `seasweep sections CONFIG --cache DIR` (the sweep's config)";
+constexpr const char* kRebuild =
+    "rebuild it with `seasweep sections CONFIG --cache DIR` (the sweep's config)";
 
 // Native doubles and counts, appended to / read from a byte string. The cache is a scratch file of
 // one machine (or one cluster of the same architecture), like the HDF5 store's native types.
@@ -106,7 +107,8 @@ class Reader {
   }
   bool done() const { return at_ == bytes_.size(); }
   [[noreturn]] void damaged() const {
-    throw ConfigError(path_ + ": the section cache is damaged (its data end early or do not match their checksum); " +
+    throw ConfigError(path_ +
+                      ": the section cache is damaged (its data end early or do not match their checksum); " +
                       kRebuild);
   }
 
@@ -125,13 +127,15 @@ void write_cell(Writer& w, const engine::SectionCell& c) {
   const engine::SectionSolution& s = c.solution;
   w.number(s.omega);
   w.number(s.wavenumber);
-  for (double x : {s.coefficients.a22, s.coefficients.a33, s.coefficients.a44, s.coefficients.a24, s.coefficients.a42,
-                   s.coefficients.b22, s.coefficients.b33, s.coefficients.b44, s.coefficients.b24, s.coefficients.b42})
+  for (double x :
+       {s.coefficients.a22, s.coefficients.a33, s.coefficients.a44, s.coefficients.a24, s.coefficients.a42,
+        s.coefficients.b22, s.coefficients.b33, s.coefficients.b44, s.coefficients.b24, s.coefficients.b42})
     w.number(x);
   w.panels(s.panels);
   w.panels(s.lid);
   w.number(s.lid_depth);
-  for (const Eigen::VectorXcd* v : {&s.psi_sway, &s.psi_heave, &s.psi_roll, &s.sigma_sway, &s.sigma_heave, &s.sigma_roll})
+  for (const Eigen::VectorXcd* v :
+       {&s.psi_sway, &s.psi_heave, &s.psi_roll, &s.sigma_sway, &s.sigma_heave, &s.sigma_roll})
     w.vector(*v);
   w.complex(s.wave_sway);
   w.complex(s.wave_heave);
@@ -154,13 +158,15 @@ engine::SectionCell read_cell(Reader& r) {
   engine::SectionSolution& s = c.solution;
   s.omega = r.number();
   s.wavenumber = r.number();
-  for (double* x : {&s.coefficients.a22, &s.coefficients.a33, &s.coefficients.a44, &s.coefficients.a24, &s.coefficients.a42,
-                    &s.coefficients.b22, &s.coefficients.b33, &s.coefficients.b44, &s.coefficients.b24, &s.coefficients.b42})
+  for (double* x : {&s.coefficients.a22, &s.coefficients.a33, &s.coefficients.a44, &s.coefficients.a24,
+                    &s.coefficients.a42, &s.coefficients.b22, &s.coefficients.b33, &s.coefficients.b44,
+                    &s.coefficients.b24, &s.coefficients.b42})
     *x = r.number();
   s.panels = r.panels();
   s.lid = r.panels();
   s.lid_depth = r.number();
-  for (Eigen::VectorXcd* v : {&s.psi_sway, &s.psi_heave, &s.psi_roll, &s.sigma_sway, &s.sigma_heave, &s.sigma_roll})
+  for (Eigen::VectorXcd* v :
+       {&s.psi_sway, &s.psi_heave, &s.psi_roll, &s.sigma_sway, &s.sigma_heave, &s.sigma_roll})
     *v = r.vector();
   s.wave_sway = r.complex();
   s.wave_heave = r.complex();
@@ -184,7 +190,8 @@ engine::SectionCell read_cell(Reader& r) {
 std::string header_value(std::istream& in, const std::string& name, const std::string& path) {
   std::string line;
   if (!std::getline(in, line) || line.rfind(name + " ", 0) != 0) {
-    throw ConfigError(path + ": not a SeaSweep section cache (no '" + name + "' line in its header); " + kRebuild);
+    throw ConfigError(path + ": not a SeaSweep section cache (no '" + name + "' line in its header); " +
+                      kRebuild);
   }
   return line.substr(name.size() + 1);
 }
@@ -217,7 +224,8 @@ std::string section_cache_key(const engine::ShipModel& ship, const std::string& 
   w.number(o.lid.max_depth_fraction);
   w.count(static_cast<std::size_t>(o.lid.panels));
   w.count(static_cast<std::size_t>(o.gauss_points));
-  return sha256_hex(std::string(kMagic) + "\n" + SEASWEEP_VERSION + "\n" + hull_sha256 + "\n" + sha256_hex(w.bytes()));
+  return sha256_hex(std::string(kMagic) + "\n" + SEASWEEP_VERSION + "\n" + hull_sha256 + "\n" +
+                    sha256_hex(w.bytes()));
 }
 
 std::string section_cache_path(const std::string& dir, const std::string& hull_name) {
@@ -229,8 +237,8 @@ void write_section_cache(const std::string& path, const std::string& hull_name, 
   Writer w;
   for (const engine::SectionCell& c : cells) write_cell(w, c);
   AtomicFile out(path);
-  out.stream() << kMagic << "\nhull " << hull_name << "\nkey " << key << "\ncells " << cells.size() << "\nbytes "
-               << w.bytes().size() << "\nsha256 " << sha256_hex(w.bytes()) << "\n";
+  out.stream() << kMagic << "\nhull " << hull_name << "\nkey " << key << "\ncells " << cells.size()
+               << "\nbytes " << w.bytes().size() << "\nsha256 " << sha256_hex(w.bytes()) << "\n";
   out.stream().write(w.bytes().data(), static_cast<std::streamsize>(w.bytes().size()));
   out.commit();
 }
@@ -239,25 +247,30 @@ std::vector<engine::SectionCell> read_section_cache(const std::string& path, con
                                                     const std::string& key, std::size_t count) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw ConfigError(path + ": no section cache for hull '" + hull_name + "' (" + std::strerror(errno) + "); build it with " +
-                      "`seasweep sections CONFIG --cache DIR` first");
+    throw ConfigError(path + ": no section cache for hull '" + hull_name + "' (" + std::strerror(errno) +
+                      "); build it with " + "`seasweep sections CONFIG --cache DIR` first");
   }
   std::string magic;
   std::getline(in, magic);
-  if (magic != kMagic) throw ConfigError(path + ": not a SeaSweep section cache (it does not start with '" + kMagic + "'); " + kRebuild);
+  if (magic != kMagic)
+    throw ConfigError(path + ": not a SeaSweep section cache (it does not start with '" + kMagic + "'); " +
+                      kRebuild);
   const std::string hull = header_value(in, "hull", path);
   const std::string stored_key = header_value(in, "key", path);
   const std::string cells = header_value(in, "cells", path);
   const std::string bytes = header_value(in, "bytes", path);
   const std::string digest = header_value(in, "sha256", path);
   if (hull != hull_name || stored_key != key) {
-    throw ConfigError(path + ": this section cache was built for hull '" + hull + "' with key " + stored_key.substr(0, 16) +
-                      "..., but this sweep's hull '" + hull_name + "' needs key " + key.substr(0, 16) +
+    throw ConfigError(path + ": this section cache was built for hull '" + hull + "' with key " +
+                      stored_key.substr(0, 16) + "..., but this sweep's hull '" + hull_name + "' needs key " +
+                      key.substr(0, 16) +
                       "... (the hull file, the [numerics] or the program version differ); " + kRebuild);
   }
   std::string payload((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   Reader r(payload, path);
-  if (cells != std::to_string(count) || bytes != std::to_string(payload.size()) || sha256_hex(payload) != digest) r.damaged();
+  if (cells != std::to_string(count) || bytes != std::to_string(payload.size()) ||
+      sha256_hex(payload) != digest)
+    r.damaged();
   std::vector<engine::SectionCell> out;
   out.reserve(count);
   for (std::size_t i = 0; i < count; ++i) out.push_back(read_cell(r));

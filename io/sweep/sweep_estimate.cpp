@@ -38,12 +38,16 @@ constexpr std::uint64_t kResultsInFlightPerThread = 4;
 
 std::uint64_t element_bytes(h5::ElementType t) {
   switch (t) {
-    case h5::ElementType::f64: return 8;
+    case h5::ElementType::f64:
+      return 8;
     case h5::ElementType::f32:
-    case h5::ElementType::i32: return 4;
+    case h5::ElementType::i32:
+      return 4;
     case h5::ElementType::u8:
-    case h5::ElementType::i8: return 1;
-    case h5::ElementType::text: return kTextElementBytes;
+    case h5::ElementType::i8:
+      return 1;
+    case h5::ElementType::text:
+      return kTextElementBytes;
   }
   return 8;
 }
@@ -52,7 +56,8 @@ std::uint64_t element_bytes(h5::ElementType t) {
 // gets panels_per_segment panels, or enough for kDefaultMinimumPanels in all).
 std::uint64_t section_panels(const engine::ShipModel& m, const engine::CloseFitOptions& options) {
   std::uint64_t segments = 1;
-  for (const engine::Station& s : m.hull.stations()) segments = std::max<std::uint64_t>(segments, s.offsets.size() > 1 ? s.offsets.size() - 1 : 1);
+  for (const engine::Station& s : m.hull.stations())
+    segments = std::max<std::uint64_t>(segments, s.offsets.size() > 1 ? s.offsets.size() - 1 : 1);
   const std::uint64_t per_segment = options.panels_per_segment > 0
                                         ? static_cast<std::uint64_t>(options.panels_per_segment)
                                         : (engine::kDefaultMinimumPanels + segments - 1) / segments;
@@ -71,7 +76,8 @@ SweepEstimate estimate_sweep(const SweepConfig& config, int threads) {
 
   const std::vector<engine::ShipModel> ships = sweep_ships(config);
   const StoreSpec spec = store_spec(config, ships, ship_records(config, ships));
-  const std::uint64_t per_hull_conditions = m.headings_deg.size() * m.froude_numbers.size() * m.wave_steepness.size();
+  const std::uint64_t per_hull_conditions =
+      m.headings_deg.size() * m.froude_numbers.size() * m.wave_steepness.size();
   std::uint64_t datasets = kRootDatasets + kHullDatasets * e.hulls;
   for (const VariableDescriptor& v : condition_variables()) {
     if (v.is_enabled(spec)) datasets += v.placement == Placement::hull_group ? e.hulls : 1;
@@ -81,15 +87,18 @@ SweepEstimate estimate_sweep(const SweepConfig& config, int threads) {
   double cpu = 0.0;
   for (std::size_t h = 0; h < ships.size(); ++h) {
     const std::uint64_t sections = ships[h].hull.strips().size();
-    const std::uint64_t frequencies = static_cast<std::uint64_t>(ships[h].options.frequency_grid.count.value_or(engine::kDefaultFrequencyCount));
-    const std::uint64_t cell_bytes = section_panels(ships[h], config.section_options) * kBytesPerPanelSolution;
+    const std::uint64_t frequencies = static_cast<std::uint64_t>(
+        ships[h].options.frequency_grid.count.value_or(engine::kDefaultFrequencyCount));
+    const std::uint64_t cell_bytes =
+        section_panels(ships[h], config.section_options) * kBytesPerPanelSolution;
     e.section_cells += sections * frequencies;
     e.store_bytes += sections * frequencies * kStoredSectionCellBytes;
     largest_table = std::max(largest_table, sections * frequencies * cell_bytes);
     // A condition in progress holds every wavelength's section states.
     largest_working = std::max(largest_working, e.wavelengths * sections * cell_bytes);
     cpu += static_cast<double>(sections * frequencies) * kBenchSecondsPerSectionCell +
-           static_cast<double>(per_hull_conditions * e.wavelengths * sections) * kBenchSecondsPerSectionWavelength;
+           static_cast<double>(per_hull_conditions * e.wavelengths * sections) *
+               kBenchSecondsPerSectionWavelength;
 
     // This hull's share of every per-condition variable (the store's layout, io/store/schema.hpp).
     std::uint64_t condition_bytes = 1;  // the `done` flag
@@ -97,8 +106,10 @@ SweepEstimate estimate_sweep(const SweepConfig& config, int threads) {
       if (!v.is_enabled(spec)) continue;
       std::uint64_t n = element_bytes(v.type);
       for (const std::string& d : v.trailing_dims) n *= dimension_length(spec, d, h);
-      if (v.scope == Scope::hull_heading_froude) n = (n + m.wave_steepness.size() - 1) / m.wave_steepness.size();
-      if (v.scope == Scope::hull) n = (n + per_hull_conditions - 1) / std::max<std::uint64_t>(1, per_hull_conditions);
+      if (v.scope == Scope::hull_heading_froude)
+        n = (n + m.wave_steepness.size() - 1) / m.wave_steepness.size();
+      if (v.scope == Scope::hull)
+        n = (n + per_hull_conditions - 1) / std::max<std::uint64_t>(1, per_hull_conditions);
       condition_bytes += n;
     }
     e.store_bytes += condition_bytes * per_hull_conditions;
@@ -118,11 +129,13 @@ std::vector<std::string> limit_problems(const SweepEstimate& e) {
                   " in one sweep (kMaxConditions): split it into several configs or fewer axis values");
   }
   if (e.store_bytes > kMaxStoreBytes) {
-    out.push_back("an estimated store of " + byte_text(e.store_bytes) + "; at most " + byte_text(kMaxStoreBytes) +
+    out.push_back("an estimated store of " + byte_text(e.store_bytes) + "; at most " +
+                  byte_text(kMaxStoreBytes) +
                   " (kMaxStoreBytes): split the sweep, or store fewer outputs or wavelengths");
   }
   if (e.memory_bytes > kMaxMemoryBytes) {
-    out.push_back("an estimated peak memory of " + byte_text(e.memory_bytes) + "; at most " + byte_text(kMaxMemoryBytes) +
+    out.push_back("an estimated peak memory of " + byte_text(e.memory_bytes) + "; at most " +
+                  byte_text(kMaxMemoryBytes) +
                   " (kMaxMemoryBytes): use fewer wavelengths, grid frequencies, panels or --threads");
   }
   return out;
@@ -135,8 +148,8 @@ void check_sweep_limits(const SweepConfig& config, int threads) {
   std::string text = config.path + ": the sweep exceeds the size limits (docs/user-guide.md \"Limits\"):";
   for (const std::string& p : problems) text += "\n  " + p;
   text += "\n  estimate: " + std::to_string(e.conditions) + " conditions x " + std::to_string(e.wavelengths) +
-          " wavelengths, store " + byte_text(e.store_bytes) + ", memory " + byte_text(e.memory_bytes) + " on " +
-          std::to_string(e.threads) + " thread" + (e.threads == 1 ? "" : "s");
+          " wavelengths, store " + byte_text(e.store_bytes) + ", memory " + byte_text(e.memory_bytes) +
+          " on " + std::to_string(e.threads) + " thread" + (e.threads == 1 ? "" : "s");
   throw ConfigError(text);
 }
 

@@ -22,13 +22,13 @@ inline constexpr double kBenchSecondsPerSectionWavelength = 19.1e-3 / (39.0 * 30
 
 struct SweepEstimate {
   std::size_t hulls = 0;
-  std::size_t conditions = 0;     // hulls x headings x Froude numbers x steepnesses
-  std::size_t wavelengths = 0;    // per condition
-  std::size_t section_cells = 0;  // summed over the hulls' section tables
-  std::uint64_t store_bytes = 0;  // uncompressed, with every condition computed
-  std::uint64_t memory_bytes = 0; // peak: the section tables and the results in flight
-  double cpu_seconds = 0.0;       // on one thread, from the benchmark figures above
-  int threads = 1;                // the wall time is about cpu_seconds / threads
+  std::size_t conditions = 0;      // hulls x headings x Froude numbers x steepnesses
+  std::size_t wavelengths = 0;     // per condition
+  std::size_t section_cells = 0;   // summed over the hulls' section tables
+  std::uint64_t store_bytes = 0;   // uncompressed, with every condition computed
+  std::uint64_t memory_bytes = 0;  // peak: the section tables and the results in flight
+  double cpu_seconds = 0.0;        // on one thread, from the benchmark figures above
+  int threads = 1;                 // the wall time is about cpu_seconds / threads
 };
 
 // `threads` <= 0: the machine's cores. Reads only the config's counts (no solve, no file).

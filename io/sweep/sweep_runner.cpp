@@ -4,13 +4,12 @@
 #include <filesystem>
 
 #include "engine/condition/prepared_hull.hpp"
+#include "engine/errors.hpp"
 #include "engine/hull/hydrostatics.hpp"
 #include "engine/loads/hull_pressure.hpp"
 #include "engine/strip/strip_model.hpp"
 #include "io/errors.hpp"
 #include "io/store/writer.hpp"
-#include "engine/condition/prepared_hull.hpp"
-#include "engine/errors.hpp"
 #include "io/sweep/section_cache.hpp"
 #include "io/sweep/sweep_estimate.hpp"
 
@@ -40,7 +39,8 @@ std::optional<long> env_number(const char* name) {
   if (!v || !*v) return std::nullopt;
   char* end = nullptr;
   const long n = std::strtol(v, &end, 10);
-  if (*end != '\0') throw ConfigError(std::string("environment variable ") + name + " = '" + v + "': expected an integer");
+  if (*end != '\0')
+    throw ConfigError(std::string("environment variable ") + name + " = '" + v + "': expected an integer");
   return n;
 }
 
@@ -52,7 +52,8 @@ Shard parse_shard(const std::string& text) {
     if (slash == std::string::npos) throw std::invalid_argument("no slash");
     std::size_t used_k = 0, used_n = 0;
     const long k = std::stol(text.substr(0, slash), &used_k), n = std::stol(text.substr(slash + 1), &used_n);
-    if (used_k != slash || used_n != text.size() - slash - 1 || n < 1 || k < 1 || k > n) throw std::invalid_argument("range");
+    if (used_k != slash || used_n != text.size() - slash - 1 || n < 1 || k < 1 || k > n)
+      throw std::invalid_argument("range");
     return {static_cast<std::size_t>(k - 1), static_cast<std::size_t>(n)};
   } catch (const std::logic_error&) {
     throw ConfigError("--shard '" + text + "': expected K/N with 1 <= K <= N, e.g. --shard 2/3");
@@ -65,8 +66,9 @@ std::optional<Shard> shard_from_slurm_environment() {
   const long first = env_number("SLURM_ARRAY_TASK_MIN").value_or(0);
   const long k = *id - first;
   if (*count < 1 || k < 0 || k >= *count) {
-    throw ConfigError("SLURM_ARRAY_TASK_ID = " + std::to_string(*id) + " with SLURM_ARRAY_TASK_MIN = " + std::to_string(first) +
-                      " and SLURM_ARRAY_TASK_COUNT = " + std::to_string(*count) + " does not name a shard; use a contiguous --array range");
+    throw ConfigError("SLURM_ARRAY_TASK_ID = " + std::to_string(*id) + " with SLURM_ARRAY_TASK_MIN = " +
+                      std::to_string(first) + " and SLURM_ARRAY_TASK_COUNT = " + std::to_string(*count) +
+                      " does not name a shard; use a contiguous --array range");
   }
   return Shard{static_cast<std::size_t>(k), static_cast<std::size_t>(*count)};
 }
@@ -76,7 +78,9 @@ std::vector<ShipRecord> ship_records(const SweepConfig& config, const std::vecto
   for (const engine::ShipModel& m : ships) {
     ShipRecord r;
     r.hydrostatics = engine::compute_hydrostatics(m.hull, m.mass, m.model);
-    if (config.outputs.pressures) r.pressure_points = engine::pressure_points(engine::make_strip_model(m), m.hull, m.options.pressure_sections);
+    if (config.outputs.pressures)
+      r.pressure_points =
+          engine::pressure_points(engine::make_strip_model(m), m.hull, m.options.pressure_sections);
     records.push_back(std::move(r));
   }
   return records;
@@ -92,7 +96,8 @@ StoreSpec store_spec(const SweepConfig& config, const std::vector<engine::ShipMo
   spec.froude_numbers = config.matrix.froude_numbers;
   spec.wave_steepness = config.matrix.wave_steepness;
   spec.wavelength_ratios = config.matrix.wavelength_ratios;
-  if (!config.user_axes.speeds.empty()) spec.user_axes.emplace_back(axis_key(config.user_axes.speed), config.user_axes.speeds);
+  if (!config.user_axes.speeds.empty())
+    spec.user_axes.emplace_back(axis_key(config.user_axes.speed), config.user_axes.speeds);
   if (!config.user_axes.wavelengths.empty())
     spec.user_axes.emplace_back(axis_key(config.user_axes.wavelength), config.user_axes.wavelengths);
   spec.loads = config.outputs.loads;
@@ -100,16 +105,20 @@ StoreSpec store_spec(const SweepConfig& config, const std::vector<engine::ShipMo
   spec.coefficients = config.outputs.coefficients;
   for (std::size_t i = 0; i < ships.size(); ++i) {
     const engine::ShipModel& m = ships[i];
-    spec.hulls.push_back(make_hull_info(config.hulls[i].name, m.title, config.hulls[i].file, config.hulls[i].file_sha256, m.hull,
-                                        records.at(i).hydrostatics, m.model));
+    spec.hulls.push_back(make_hull_info(config.hulls[i].name, m.title, config.hulls[i].file,
+                                        config.hulls[i].file_sha256, m.hull, records.at(i).hydrostatics,
+                                        m.model));
     HullInfo& info = spec.hulls.back();
-    const std::vector<engine::PreparedPoint> points = engine::prepared_points(m.points, records.at(i).hydrostatics.origin_from_fp);
+    const std::vector<engine::PreparedPoint> points =
+        engine::prepared_points(m.points, records.at(i).hydrostatics.origin_from_fp);
     for (std::size_t p = 0; p < points.size(); ++p) {
       info.point_name.push_back(m.points[p].name);
       info.point_x.push_back(points[p].at.x);
       info.point_y.push_back(points[p].at.y);
       info.point_z.push_back(points[p].at.z);
-      info.point_roles.push_back(points[p].motion && points[p].relative ? "motion relative" : points[p].motion ? "motion" : "relative");
+      info.point_roles.push_back(points[p].motion && points[p].relative ? "motion relative"
+                                 : points[p].motion                     ? "motion"
+                                                                        : "relative");
     }
     if (config.outputs.pressures) {
       for (const engine::PressurePoint& p : records.at(i).pressure_points) {
@@ -160,8 +169,8 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
     ResumeExpectation expected;
     expected.config_sha256 = config.sha256;
     for (const SweepHull& h : config.hulls) expected.hull_sha256.emplace_back(h.name, h.file_sha256);
-    expected.axes = ResumeAxes{config.matrix.headings_deg, config.matrix.froude_numbers, config.matrix.wave_steepness,
-                               config.matrix.wavelength_ratios};
+    expected.axes = ResumeAxes{config.matrix.headings_deg, config.matrix.froude_numbers,
+                               config.matrix.wave_steepness, config.matrix.wavelength_ratios};
     expected.force = request.force;
     expected.seasweep_version = SEASWEEP_VERSION;
     writer.emplace(StoreWriter::resume(request.store, expected));
@@ -175,23 +184,26 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
       if (!shard) {
         shard = recorded;
       } else if (shard->index != recorded.index || shard->count != recorded.count) {
-        throw StoreError(request.store, "", "the store is shard " + std::to_string(recorded.index + 1) + "/" +
-                                                std::to_string(recorded.count) + " but --shard " +
-                                                std::to_string(shard->index + 1) + "/" + std::to_string(shard->count) +
-                                                " was asked for; resume it with --shard " +
-                                                std::to_string(recorded.index + 1) + "/" +
-                                                std::to_string(recorded.count) + " (or without --shard)");
+        throw StoreError(request.store, "",
+                         "the store is shard " + std::to_string(recorded.index + 1) + "/" +
+                             std::to_string(recorded.count) + " but --shard " +
+                             std::to_string(shard->index + 1) + "/" + std::to_string(shard->count) +
+                             " was asked for; resume it with --shard " + std::to_string(recorded.index + 1) +
+                             "/" + std::to_string(recorded.count) + " (or without --shard)");
       }
     }
     // The points shape and fill point_motion and relative_motion: a changed point would mix two sets.
     const StoreSpec fresh = store_spec(config, ships, records);
     for (std::size_t i = 0; i < config.hulls.size(); ++i) {
       const HullInfo &a = stored.hulls[i], &b = fresh.hulls[i];
-      if (a.point_name != b.point_name || a.point_x != b.point_x || a.point_y != b.point_y || a.point_z != b.point_z ||
-          a.point_roles != b.point_roles) {
-        throw StoreError(request.store, "", "hull '" + a.name + "': the config's [[points]] differ from the store's, so its "
-                                            "conditions cannot be resumed even with --force; start a new store (another --out, "
-                                            "or delete this one)");
+      if (a.point_name != b.point_name || a.point_x != b.point_x || a.point_y != b.point_y ||
+          a.point_z != b.point_z || a.point_roles != b.point_roles) {
+        throw StoreError(
+            request.store, "",
+            "hull '" + a.name +
+                "': the config's [[points]] differ from the store's, so its "
+                "conditions cannot be resumed even with --force; start a new store (another --out, "
+                "or delete this one)");
       }
     }
   } else {
@@ -218,7 +230,8 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
 
   // Physically doubtful hulls (negative GM, mass or beam mismatches) are computed, with a note.
   for (std::size_t i = 0; i < ships.size(); ++i) {
-    for (const std::string& w : records[i].hydrostatics.warnings) outcome.notes.push_back("hull '" + ships[i].hull.name() + "': " + w);
+    for (const std::string& w : records[i].hydrostatics.warnings)
+      outcome.notes.push_back("hull '" + ships[i].hull.name() + "': " + w);
   }
 
   engine::SweepPlan plan;

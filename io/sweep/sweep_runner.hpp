@@ -46,11 +46,11 @@ struct SweepRequest {
 struct SweepOutcome {
   engine::SweepSummary summary;
   std::string store;
-  std::size_t total_conditions = 0;   // in the whole matrix
-  std::size_t shard_conditions = 0;   // in this shard's slice
-  std::size_t already_done = 0;       // skipped on resume
-  std::vector<std::string> notes;  // mismatches that --force accepted, and other notes for the user
-  std::optional<Shard> shard;      // the slice computed: the request's, or the resumed store's
+  std::size_t total_conditions = 0;  // in the whole matrix
+  std::size_t shard_conditions = 0;  // in this shard's slice
+  std::size_t already_done = 0;      // skipped on resume
+  std::vector<std::string> notes;    // mismatches that --force accepted, and other notes for the user
+  std::optional<Shard> shard;        // the slice computed: the request's, or the resumed store's
 };
 
 // What the store records of each ship besides its results, computed once per sweep: the

@@ -34,7 +34,8 @@ constexpr int kMaxMutations = 4;
 void check_one(const std::string& text) {
   const Deck deck = read_deck_text(text, "fuzz.dck");
   // A deck that reads must also convert to a valid SI model, or end in InputError.
-  for (std::size_t i = 0; i < deck.ships.size(); ++i) ship_from_deck(deck.ships[i], "fuzz.dck", "fuzz-" + std::to_string(i), 1025.0);
+  for (std::size_t i = 0; i < deck.ships.size(); ++i)
+    ship_from_deck(deck.ships[i], "fuzz.dck", "fuzz-" + std::to_string(i), 1025.0);
   std::string written;
   Deck again;
   try {

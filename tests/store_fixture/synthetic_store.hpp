@@ -112,7 +112,8 @@ inline engine::ConditionResult synthetic_result(const io::StoreSpec& spec, std::
   r.n_points = hull.point_name.size();
   for (std::size_t e = 0; e < nw * r.n_points * engine::kPointMotionComponents; ++e)
     r.point_motion.push_back({v(7, id, 2 * e), v(7, id, 2 * e + 1)});
-  for (std::size_t e = 0; e < nw * r.n_points; ++e) r.relative_motion.push_back({v(8, id, 2 * e), v(8, id, 2 * e + 1)});
+  for (std::size_t e = 0; e < nw * r.n_points; ++e)
+    r.relative_motion.push_back({v(8, id, 2 * e), v(8, id, 2 * e + 1)});
   for (std::size_t w = 0; w < nw; ++w) r.added_resistance.push_back(v(9, id, w));
   r.roll.iterations = static_cast<int>(id % 7);
   r.roll.max_roll_amplitude = 0.001 * static_cast<double>(id);

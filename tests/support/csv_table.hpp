@@ -28,13 +28,15 @@ class CsvTable {
         used = 0;
       }
       if (used == 0 || used != cell.size())
-        throw std::runtime_error(table_->path_ + ":" + std::to_string(line_) + ": " + column + " = '" + cell + "' is not a number");
+        throw std::runtime_error(table_->path_ + ":" + std::to_string(line_) + ": " + column + " = '" + cell +
+                                 "' is not a number");
       return v;
     }
 
    private:
     friend class CsvTable;
-    Row(const CsvTable* table, int line, std::vector<std::string> cells) : table_(table), line_(line), cells_(std::move(cells)) {}
+    Row(const CsvTable* table, int line, std::vector<std::string> cells)
+        : table_(table), line_(line), cells_(std::move(cells)) {}
     const CsvTable* table_;
     int line_;
     std::vector<std::string> cells_;
@@ -55,8 +57,8 @@ class CsvTable {
         continue;
       }
       if (cells.size() != header.size())
-        throw std::runtime_error(path_ + ":" + std::to_string(n) + ": " + std::to_string(cells.size()) + " cells; the header has " +
-                                 std::to_string(header.size()));
+        throw std::runtime_error(path_ + ":" + std::to_string(n) + ": " + std::to_string(cells.size()) +
+                                 " cells; the header has " + std::to_string(header.size()));
       rows_.push_back(Row(this, n, std::move(cells)));
     }
     if (header.empty()) throw std::runtime_error(path_ + ": no header line");

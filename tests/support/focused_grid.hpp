@@ -11,7 +11,8 @@ namespace seasweep::test {
 
 // `count` geometric frequencies from the lowest |omega_e| / 1.2 to 1.2 times the highest (widened
 // around a single frequency so that the interpolation has neighbours).
-inline std::vector<double> focused_frequency_grid(const engine::Hull& hull, const std::vector<double>& headings,
+inline std::vector<double> focused_frequency_grid(const engine::Hull& hull,
+                                                  const std::vector<double>& headings,
                                                   const std::vector<double>& froude_numbers,
                                                   const std::vector<double>& ratios, int count) {
   engine::EncounterRange range = engine::encounter_range(hull, headings, froude_numbers, ratios);

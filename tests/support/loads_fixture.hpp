@@ -83,8 +83,8 @@ inline LoadsCase loads_case(engine::Hull hull, std::vector<engine::SectionMass> 
   analysis.end_terms = end_terms;
   analysis.transom_section = static_cast<int>(hull.strips().size());
   const engine::Hull copy = hull;
-  engine::ShipModel ship{"loads", std::move(hull), masses, {}, {headings, froude_numbers, {50.0}, ratios},
-                         analysis, model, {}};
+  engine::ShipModel ship{"loads",  std::move(hull), masses, {}, {headings, froude_numbers, {50.0}, ratios},
+                         analysis, model,           {}};
   std::vector<double> grid = focused_frequency_grid(copy, headings, froude_numbers, ratios, frequencies);
   engine::SectionTable table = engine::build_section_table(
       engine::section_table_input(copy, grid, engine::IrregularFrequencyMode::lid));
@@ -118,8 +118,8 @@ inline std::vector<engine::WavelengthState> solved_states(const engine::Prepared
 }
 
 // The whole-ship moment about the waterline of the longitudinal forces the equations of motion carry
-// and STF's V5 (STF70 eq. 68) leaves out (docs/theory/sea-loads.md §7): the slice inertia z m u1 (M15 = M zG and
-// the m z^2 of I55) minus the pitch moment int z dF_x of the Froude-Krylov surge pressure where F5 has it
+// and STF's V5 (STF70 eq. 68) leaves out (docs/theory/sea-loads.md §7): the slice inertia z m u1 (M15 = M zG
+// and the m z^2 of I55) minus the pitch moment int z dF_x of the Froude-Krylov surge pressure where F5 has it
 // (the model switch surge_pressure_pitch_moment), computed here from the masses and the sectional
 // excitation, not by the loads.
 inline std::complex<double> longitudinal_force_moment(const LoadsCase& c, const engine::WavelengthState& s) {
@@ -136,7 +136,8 @@ inline std::complex<double> longitudinal_force_moment(const LoadsCase& c, const 
 }
 
 // The loads with that moment added back to the aft-end V5: what must vanish there.
-inline engine::SectionalLoads closing(engine::SectionalLoads loads, const LoadsCase& c, const engine::WavelengthState& s) {
+inline engine::SectionalLoads closing(engine::SectionalLoads loads, const LoadsCase& c,
+                                      const engine::WavelengthState& s) {
   loads.aft_end(engine::kVerticalBending) += longitudinal_force_moment(c, s);
   return loads;
 }

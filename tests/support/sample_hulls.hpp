@@ -20,10 +20,13 @@ struct WigleyParticulars {
 // x = 2 x'/L from midship, z = depth / d.
 inline double wigley_half_breadth(const WigleyParticulars& w, double xi, double zeta) {
   const double a = 1.0 - xi * xi;
-  return 0.5 * w.beam * ((1.0 - zeta * zeta) * a * (1.0 + 0.2 * xi * xi) + w.alpha * zeta * zeta * (1.0 - std::pow(zeta, 8)) * std::pow(a, 4));
+  return 0.5 * w.beam *
+         ((1.0 - zeta * zeta) * a * (1.0 + 0.2 * xi * xi) +
+          w.alpha * zeta * zeta * (1.0 - std::pow(zeta, 8)) * std::pow(a, 4));
 }
 
-inline engine::Hull wigley_hull(const WigleyParticulars& w, int stations, int offsets, double density = 999.1) {
+inline engine::Hull wigley_hull(const WigleyParticulars& w, int stations, int offsets,
+                                double density = 999.1) {
   std::vector<engine::Station> st;
   for (int i = 0; i < stations; ++i) {
     engine::Station s;

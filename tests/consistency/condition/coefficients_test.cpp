@@ -41,7 +41,8 @@ double relative_residual(const ConditionResult& r, std::size_t w) {
     largest = std::max(largest, std::abs(sum));
     for (int j = 0; j < n; ++j) {
       const double b = at(r.damping, w, i, j) + (i == 3 && j == 3 ? r.viscous_roll_damping[w] : 0.0);
-      const cd e = -we * we * (r.mass_matrix[i * n + j] + at(r.added_mass, w, i, j)) + cd(0.0, we * b) + r.restoring[i * n + j];
+      const cd e = -we * we * (r.mass_matrix[i * n + j] + at(r.added_mass, w, i, j)) + cd(0.0, we * b) +
+                   r.restoring[i * n + j];
       const cd eta = j < 3 ? r.motion[w * n + j] : r.motion[w * n + j] * r.wavenumber[w];
       sum += e * eta;
       largest = std::max(largest, std::abs(e * eta));
@@ -61,11 +62,13 @@ TEST(Coefficients, RebuildTheEquationsOfMotionInEverySea) {
   const std::vector<double> ratios{0.6, 1.0, 1.5, 2.5};
   for (double fn : {0.0, 0.3}) {
     for (double mu : {180.0, 135.0, 90.0, 30.0}) {
-      const ConditionResult r = solve_condition(wigley().prepared, {mu, fn, 50.0}, ratios, with_coefficients());
+      const ConditionResult r =
+          solve_condition(wigley().prepared, {mu, fn, 50.0}, ratios, with_coefficients());
       ASSERT_EQ(r.status, ConditionStatus::ok) << r.message;
       ASSERT_EQ(r.added_mass.size(), ratios.size() * n * n);
       for (std::size_t w = 0; w < ratios.size(); ++w) {
-        EXPECT_LT(relative_residual(r, w), kResidual) << "Fn " << fn << " mu " << mu << " lambda/L " << ratios[w];
+        EXPECT_LT(relative_residual(r, w), kResidual)
+            << "Fn " << fn << " mu " << mu << " lambda/L " << ratios[w];
       }
     }
   }
@@ -87,7 +90,8 @@ TEST(Coefficients, KeepTheViscousRollDampingPerWavelengthApartFromB) {
 }
 
 TEST(Coefficients, AreSymmetricWithNonNegativeDampingAtZeroSpeed) {
-  const ConditionResult r = solve_condition(wigley().prepared, {135.0, 0.0, 50.0}, {0.6, 1.0, 1.5, 2.5}, with_coefficients());
+  const ConditionResult r =
+      solve_condition(wigley().prepared, {135.0, 0.0, 50.0}, {0.6, 1.0, 1.5, 2.5}, with_coefficients());
   ASSERT_EQ(r.status, ConditionStatus::ok) << r.message;
   for (std::size_t w = 0; w < 4; ++w) {
     Eigen::Matrix<double, 6, 6> b;
@@ -104,7 +108,8 @@ TEST(Coefficients, AreSymmetricWithNonNegativeDampingAtZeroSpeed) {
         const double tolerance = roll_coupling ? kReciprocity : kIdentity;
         const double a_ij = at(r.added_mass, w, i, j), a_ji = at(r.added_mass, w, j, i);
         EXPECT_NEAR(a_ij, a_ji, tolerance * std::max(std::abs(a_ij), 1e-9 * scale)) << "A" << i + 1 << j + 1;
-        EXPECT_NEAR(b(i, j), b(j, i), tolerance * std::max(std::abs(b(i, j)), 1e-9 * scale)) << "B" << i + 1 << j + 1;
+        EXPECT_NEAR(b(i, j), b(j, i), tolerance * std::max(std::abs(b(i, j)), 1e-9 * scale))
+            << "B" << i + 1 << j + 1;
       }
     }
     // Radiated energy cannot be negative: B is positive semi-definite. The surge row is left out: it is
@@ -121,7 +126,8 @@ TEST(Coefficients, AreSymmetricWithNonNegativeDampingAtZeroSpeed) {
 TEST(Coefficients, CarryTheTimmanNewmanSpeedTermsInTheProgramFrame) {
   // STF70 eqs. 25-28 (S frame, no end terms): A35 - A53 = -2U B33 / omega^2, B35 - B53 = 2U A33.
   // The program frame flips mode 5 only (T = diag(-1,-1,1,-1,-1,1)), so both differences change sign.
-  const ConditionResult r = solve_condition(wigley().prepared, {180.0, 0.3, 50.0}, {0.6, 1.0, 1.5, 2.5}, with_coefficients());
+  const ConditionResult r =
+      solve_condition(wigley().prepared, {180.0, 0.3, 50.0}, {0.6, 1.0, 1.5, 2.5}, with_coefficients());
   ASSERT_EQ(r.status, ConditionStatus::ok) << r.message;
   const double speed = 0.3 * std::sqrt(wigley().prepared.model.gravity * wigley().prepared.model.lpp);
   for (std::size_t w = 0; w < 4; ++w) {
@@ -129,7 +135,8 @@ TEST(Coefficients, CarryTheTimmanNewmanSpeedTermsInTheProgramFrame) {
     const double a33 = at(r.added_mass, w, 2, 2), b33 = at(r.damping, w, 2, 2);
     const double a_scale = std::abs(at(r.added_mass, w, 2, 4)) + 2 * speed * b33 / (we * we);
     const double b_scale = std::abs(at(r.damping, w, 2, 4)) + 2 * speed * a33;
-    EXPECT_NEAR(at(r.added_mass, w, 2, 4) - at(r.added_mass, w, 4, 2), 2 * speed * b33 / (we * we), kIdentity * a_scale);
+    EXPECT_NEAR(at(r.added_mass, w, 2, 4) - at(r.added_mass, w, 4, 2), 2 * speed * b33 / (we * we),
+                kIdentity * a_scale);
     EXPECT_NEAR(at(r.damping, w, 2, 4) - at(r.damping, w, 4, 2), -2 * speed * a33, kIdentity * b_scale);
   }
 }

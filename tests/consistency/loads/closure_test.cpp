@@ -80,7 +80,8 @@ TEST(Closure, StfBendingMomentAtTheAftEndIsTheMomentOfTheLongitudinalForces) {
   // it lacks is exactly the whole-ship moment above (checked to round-off by the test before).
   const test::LoadsCase& c = wigley(false);
   for (const WavelengthState& s : test::solved_states(c.prepared, {180.0, 0.3, 50.0}, kRatios)) {
-    const SectionalLoads loads = sectional_loads(c.prepared.model, c.ship.hull, c.prepared.table, c.masses, s);
+    const SectionalLoads loads =
+        sectional_loads(c.prepared.model, c.ship.hull, c.prepared.table, c.masses, s);
     double largest = 0.0;
     for (const LoadVector& l : loads.cuts) largest = std::max(largest, std::abs(l(kVerticalBending)));
     std::cout << "lambda/L = " << s.wavelength_ratio << ": aft-end STF V5 / largest V5 "
@@ -135,8 +136,8 @@ TEST(Closure, FailsWhenTheLoadsAndTheEquationsMakeDifferentTransomChoices) {
   const std::vector<WavelengthState> states =
       test::solved_states(without.prepared, {180.0, 0.3, 50.0}, {1.0});
   const SectionalLoads loads = test::closing(
-      sectional_loads(with.prepared.model, with.ship.hull, with.prepared.table, with.masses, states[0]), without,
-      states[0]);
+      sectional_loads(with.prepared.model, with.ship.hull, with.prepared.table, with.masses, states[0]),
+      without, states[0]);
   std::cout << "transom mismatch: closure residual " << closure_residual(loads) << '\n';
   EXPECT_GT(closure_residual(loads), kInconsistentResidual);
 }

@@ -3,8 +3,8 @@
 // converge at second order.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <iostream>
 
 #include "engine/loads/sectional_loads.hpp"
@@ -13,8 +13,8 @@
 namespace seasweep::engine {
 namespace {
 
-// The observed order of a second-order quantity from 11/31/91 stations is 1.94-1.99 (docs/validation-loads.md §6);
-// a first-order one gives 0.9-1.2.
+// The observed order of a second-order quantity from 11/31/91 stations is 1.94-1.99
+// (docs/validation-loads.md §6); a first-order one gives 0.9-1.2.
 constexpr double kSecondOrder = 1.8;
 constexpr double kRefinement = 3.0;  // 10, 30, 90 station spacings: x/L = 0.25 is a cut in all three
 const std::array<int, 3> kStations = {11, 31, 91};
@@ -30,7 +30,8 @@ std::vector<LoadVector> loads_at_quarter(int stations, const std::vector<double>
   std::vector<LoadVector> out;
   for (double heading : headings) {
     const WavelengthState s = test::solved_states(c.prepared, {heading, kFroude, 50.0}, {kRatio})[0];
-    const SectionalLoads loads = sectional_loads(c.prepared.model, c.ship.hull, c.prepared.table, c.masses, s);
+    const SectionalLoads loads =
+        sectional_loads(c.prepared.model, c.ship.hull, c.prepared.table, c.masses, s);
     const double x0 = 0.25 * h.lpp() - c.prepared.model.hydrostatics.origin_from_fp;
     std::size_t cut = loads.cut_x.size();
     for (std::size_t i = 0; i < loads.cut_x.size(); ++i)
@@ -58,8 +59,9 @@ TEST(CutEndTerm, VerticalShearAtSpeedConvergesAtSecondOrderInHeadAndObliqueSeas)
   const double scale = 1025.0 * 9.80665 * 0.3 * 3.0;  // rho g B L of Wigley I
   for (std::size_t k = 0; k < headings.size(); ++k) {
     const std::array<LoadVector, 3> v = {by_count[0][k], by_count[1][k], by_count[2][k]};
-    std::cout << "heading " << headings[k] << ": |V3|/(rho g B L) = " << std::abs(v[0](kVerticalShear)) / scale
-              << ", " << std::abs(v[1](kVerticalShear)) / scale << ", " << std::abs(v[2](kVerticalShear)) / scale
+    std::cout << "heading " << headings[k]
+              << ": |V3|/(rho g B L) = " << std::abs(v[0](kVerticalShear)) / scale << ", "
+              << std::abs(v[1](kVerticalShear)) / scale << ", " << std::abs(v[2](kVerticalShear)) / scale
               << "; observed order " << observed_order(v, kVerticalShear) << '\n';
     EXPECT_GE(observed_order(v, kVerticalShear), kSecondOrder) << "heading " << headings[k];
   }
@@ -71,8 +73,9 @@ TEST(CutEndTerm, LateralShearAndTorsionConvergeAtSecondOrderWithStripsToTheExtre
   const std::vector<double> headings = {135.0};
   std::array<LoadVector, 3> v;
   for (int i = 0; i < 3; ++i) v[i] = loads_at_quarter(kStations[i], headings, StripEnds::extreme_stations)[0];
-  std::cout << "135 deg, strips to the extreme stations: observed order V2 " << observed_order(v, kHorizontalShear)
-            << ", V3 " << observed_order(v, kVerticalShear) << ", V4 " << observed_order(v, kTorsion) << '\n';
+  std::cout << "135 deg, strips to the extreme stations: observed order V2 "
+            << observed_order(v, kHorizontalShear) << ", V3 " << observed_order(v, kVerticalShear) << ", V4 "
+            << observed_order(v, kTorsion) << '\n';
   for (int component : {kHorizontalShear, kVerticalShear, kTorsion})
     EXPECT_GE(observed_order(v, component), kSecondOrder) << "V" << component + 2;
 }

@@ -22,8 +22,8 @@ constexpr double kHeading = 60.0, kFroude = 0.25, kRatio = 0.3;
 const test::LoadsCase& series60() {
   static const test::LoadsCase c = [] {
     const Hull h = io::read_hull_toml(SEASWEEP_SOURCE_DIR "/configs/hulls/series60-cb070.toml").hull;
-    return test::loads_case(h, test::displacement_masses(h), {kHeading, 180.0}, {0.0, kFroude},
-                            {kRatio, 1.0}, 16, false);
+    return test::loads_case(h, test::displacement_masses(h), {kHeading, 180.0}, {0.0, kFroude}, {kRatio, 1.0},
+                            16, false);
   }();
   return c;
 }
@@ -47,7 +47,8 @@ TEST(DiffractionSpeedTerms, AreFlaggedInQuarteringSeasAtSpeedAndChangeTheMidship
   const WavelengthState s = test::solved_states(c.prepared, {kHeading, kFroude, 50.0}, {kRatio})[0];
   ASSERT_TRUE(s.computed);
   const SectionalLoads stf = sectional_loads(m, c.ship.hull, c.prepared.table, c.masses, s);
-  const SectionalLoads none = sectional_loads(without_speed_terms(m), c.ship.hull, c.prepared.table, c.masses, s);
+  const SectionalLoads none =
+      sectional_loads(without_speed_terms(m), c.ship.hull, c.prepared.table, c.masses, s);
   const std::size_t mid = midship_cut(stf);
   const double factor = diffraction_speed_factor(s.wave);
   std::cout << "Series 60 CB 0.70, Fn 0.25, 60 deg, lambda/L 0.3: |omega_0/omega_e| = " << factor
@@ -63,13 +64,14 @@ TEST(DiffractionSpeedTerms, AreFlaggedInQuarteringSeasAtSpeedAndChangeTheMidship
 
 TEST(DiffractionSpeedTerms, WithoutThemTheAftEndHoldsExactlyTheDiffractionSpeedTermsOfF5AndF6) {
   // The equations of motion keep STF's F5 and F6, whose diffraction parts carry -W int D_3 / (i omega)
-  // and +W int D_2 / (i omega) (docs/theory/strip-theory.md §4); the loads without them miss exactly these, on
-  // top of STF's omitted longitudinal-force moments, which cancel in the difference of the two forms.
+  // and +W int D_2 / (i omega) (docs/theory/strip-theory.md §4); the loads without them miss exactly these,
+  // on top of STF's omitted longitudinal-force moments, which cancel in the difference of the two forms.
   const test::LoadsCase& c = series60();
   const StripModel& m = c.prepared.model;
   const WavelengthState s = test::solved_states(c.prepared, {kHeading, kFroude, 50.0}, {kRatio})[0];
   const SectionalLoads stf = sectional_loads(m, c.ship.hull, c.prepared.table, c.masses, s);
-  const SectionalLoads none = sectional_loads(without_speed_terms(m), c.ship.hull, c.prepared.table, c.masses, s);
+  const SectionalLoads none =
+      sectional_loads(without_speed_terms(m), c.ship.hull, c.prepared.table, c.masses, s);
   const std::vector<SectionalExcitation> e =
       sectional_excitation(c.prepared.table, s.sections, s.wave, m.density, m.gravity);
   const cd iw(0.0, s.wave.encounter_frequency);
@@ -89,7 +91,8 @@ TEST(DiffractionSpeedTerms, WithoutThemTheAftEndHoldsExactlyTheDiffractionSpeedT
   EXPECT_LT(std::abs(none.aft_end(kHorizontalBending) - stf.aft_end(kHorizontalBending) - v6_expected),
             kClosureTolerance * largest6);
   for (int v : {kHorizontalShear, kVerticalShear, kTorsion})
-    EXPECT_LT(std::abs(none.aft_end(v) - stf.aft_end(v)), kClosureTolerance * std::abs(stf.cuts[midship_cut(stf)](v)));
+    EXPECT_LT(std::abs(none.aft_end(v) - stf.aft_end(v)),
+              kClosureTolerance * std::abs(stf.cuts[midship_cut(stf)](v)));
 }
 
 TEST(DiffractionSpeedTerms, BothFormsAgreeAtZeroSpeed) {
@@ -97,7 +100,8 @@ TEST(DiffractionSpeedTerms, BothFormsAgreeAtZeroSpeed) {
   const StripModel& m = c.prepared.model;
   const WavelengthState s = test::solved_states(c.prepared, {kHeading, 0.0, 50.0}, {kRatio})[0];
   const SectionalLoads stf = sectional_loads(m, c.ship.hull, c.prepared.table, c.masses, s);
-  const SectionalLoads none = sectional_loads(without_speed_terms(m), c.ship.hull, c.prepared.table, c.masses, s);
+  const SectionalLoads none =
+      sectional_loads(without_speed_terms(m), c.ship.hull, c.prepared.table, c.masses, s);
   for (std::size_t i = 0; i < stf.cuts.size(); ++i)
     for (int v = 0; v < kLoadComponents; ++v) EXPECT_EQ(stf.cuts[i](v), none.cuts[i](v));
 }

@@ -1,6 +1,6 @@
 // The pressures integrate to the forces of strip theory (docs/theory/pressure.md §4): over a section to the
-// sectional vertical force of docs/theory/sea-loads.md §3, over the hull to F3 and F5; at the waterline in long
-// waves they tend to rho g times the relative wave elevation.
+// sectional vertical force of docs/theory/sea-loads.md §3, over the hull to F3 and F5; at the waterline in
+// long waves they tend to rho g times the relative wave elevation.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -189,7 +189,8 @@ TEST(HullPressures, IntegrateOverTheHullToTheExcitingHeaveForceAndPitchMoment) {
         }
         f3 += f * m.spans[k].length();
         f5 += -xs * f * m.spans[k].length();
-        if (m.options.surge_pressure_pitch_moment)  // a model switch, off by default (docs/theory/model-switches.md)
+        if (m.options.surge_pressure_pitch_moment)  // a model switch, off by default
+                                                    // (docs/theory/model-switches.md)
           surge_moment += e[k].froude_krylov_pitch_surge * wave_phase_integrals(m.spans[k], s.wave.kx).e0;
       }
       const Vector6cd F = s.excitation.total();

@@ -48,8 +48,8 @@ constexpr double kSameFixedPoint = 2.0 * kRollToleranceRad;
 
 TEST(FrigateRoll, ConvergesBelowTheBoundFromTheWaveSlope) {
   const ConditionResult r = solve_from(std::nullopt);
-  std::printf("from the wave slope: %d evaluations, maximum %.4f deg, peak roll/(k zeta_a) %.4f\n", r.roll.iterations,
-              r.roll.max_roll_amplitude * 180 / std::numbers::pi, peak_roll_per_slope(r));
+  std::printf("from the wave slope: %d evaluations, maximum %.4f deg, peak roll/(k zeta_a) %.4f\n",
+              r.roll.iterations, r.roll.max_roll_amplitude * 180 / std::numbers::pi, peak_roll_per_slope(r));
   ASSERT_TRUE(r.roll.converged) << r.message;
   EXPECT_NE(r.status, ConditionStatus::roll_not_converged);
   EXPECT_GT(r.status, ConditionStatus::not_computed) << r.message;
@@ -77,7 +77,8 @@ TEST(FrigateRoll, ReachesTheSameMaximumFromFiveStartingEstimates) {
   for (double start : {0.01, 0.1, 0.3, 0.5, 0.52}) {
     const ConditionResult r = solve_from(start);
     ASSERT_TRUE(r.roll.converged) << "start " << start << " rad: " << r.message;
-    std::printf("start %.2f rad: %d evaluations, maximum %.4f deg\n", start, r.roll.iterations, r.roll.max_roll_amplitude * 180 / std::numbers::pi);
+    std::printf("start %.2f rad: %d evaluations, maximum %.4f deg\n", start, r.roll.iterations,
+                r.roll.max_roll_amplitude * 180 / std::numbers::pi);
     maxima.push_back(r.roll.max_roll_amplitude);
   }
   for (double m : maxima) EXPECT_NEAR(m, maxima[0], kSameFixedPoint);
@@ -98,7 +99,8 @@ TEST(FrigateRoll, AConditionOutOfEvaluationsKeepsOnlyItsVerticalPlaneResults) {
     for (std::size_t c = 0; c < r.n_cuts; ++c) {
       for (int v = 0; v < kLoadComponents; ++v) {
         const bool vertical = v == kVerticalShear || v == kVerticalBending;
-        EXPECT_EQ(std::isfinite(std::abs(r.load[(w * r.n_cuts + c) * kLoadComponents + v])), vertical) << w << " cut " << c << " V" << v + 2;
+        EXPECT_EQ(std::isfinite(std::abs(r.load[(w * r.n_cuts + c) * kLoadComponents + v])), vertical)
+            << w << " cut " << c << " V" << v + 2;
       }
     }
   }
@@ -106,7 +108,8 @@ TEST(FrigateRoll, AConditionOutOfEvaluationsKeepsOnlyItsVerticalPlaneResults) {
 
 TEST(FrigateRoll, NeverEvaluatesAboveTheBoundAndSaysWhenTheFixedPointLiesAbove) {
   std::vector<std::string> warnings;
-  std::vector<WavelengthState> states = assemble_wavelengths(frigate().model, frigate().table, kCase, ratios(), {}, warnings);
+  std::vector<WavelengthState> states =
+      assemble_wavelengths(frigate().model, frigate().table, kCase, ratios(), {}, warnings);
   for (WavelengthState& s : states) {
     if (s.computed) solve_vertical(s);
   }

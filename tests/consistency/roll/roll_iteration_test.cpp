@@ -23,7 +23,8 @@ std::vector<double> ratios() {
 
 ShipModel series60(RollDampingModel model, bool bilge_keels) {
   ShipModel m = io::read_hull_toml(SEASWEEP_SOURCE_DIR "/configs/hulls/series60-cb070.toml");
-  // Set 21: 20 frequencies over omega' 1.1-3.4 (lambda/L 0.8-3.6 at Fn 0); accuracy of the 2-D data is not under test.
+  // Set 21: 20 frequencies over omega' 1.1-3.4 (lambda/L 0.8-3.6 at Fn 0); accuracy of the 2-D data is not
+  // under test.
   m.options.frequency_grid = {20, 1.1, 3.4};
   m.roll_damping.model = model;
   m.roll_damping.submerged_length = m.hull.lpp();
@@ -58,18 +59,21 @@ TEST(RollIteration, ConvergesToTheSameMaximumFromThreeStartingEstimates) {
     const ConditionResult r = solve_condition(h, {90.0, 0.0, 50.0}, ratios());
     ASSERT_TRUE(r.roll.converged) << r.message;
     EXPECT_LE(r.roll.iterations, 15);
-    std::printf("start %.2f rad: %d evaluations, max roll %.2f deg, B44eq %.3g N m s\n", start, r.roll.iterations,
-                r.roll.max_roll_amplitude * 180 / std::numbers::pi, r.roll.b44_equivalent);
+    std::printf("start %.2f rad: %d evaluations, max roll %.2f deg, B44eq %.3g N m s\n", start,
+                r.roll.iterations, r.roll.max_roll_amplitude * 180 / std::numbers::pi, r.roll.b44_equivalent);
     maxima.push_back(r.roll.max_roll_amplitude);
   }
   for (double m : maxima) EXPECT_NEAR(m, maxima[0], kRollTolerance);
 }
 
 TEST(RollIteration, ViscousDampingLowersThePotentialPeakSeveralTimes) {
-  const ConditionResult potential = solve_condition(prepared(RollDampingModel::none), {90.0, 0.0, 50.0}, ratios());
-  const ConditionResult viscous = solve_condition(prepared(RollDampingModel::ikeda), {90.0, 0.0, 50.0}, ratios());
+  const ConditionResult potential =
+      solve_condition(prepared(RollDampingModel::none), {90.0, 0.0, 50.0}, ratios());
+  const ConditionResult viscous =
+      solve_condition(prepared(RollDampingModel::ikeda), {90.0, 0.0, 50.0}, ratios());
   const double p = peak_roll_per_slope(potential), v = peak_roll_per_slope(viscous);
-  std::printf("peak roll per wave slope: potential only %.2f, with Ikeda damping %.2f (ratio %.2f)\n", p, v, p / v);
+  std::printf("peak roll per wave slope: potential only %.2f, with Ikeda damping %.2f (ratio %.2f)\n", p, v,
+              p / v);
   EXPECT_TRUE(std::isfinite(v));
   EXPECT_GT(p / v, 2.0);
 }
@@ -82,8 +86,10 @@ TEST(RollIteration, ASteeperWaveGivesALowerPeakRollPerWaveSlope) {
 }
 
 TEST(RollIteration, BilgeKeelsLowerThePeakRoll) {
-  const double bare = peak_roll_per_slope(solve_condition(prepared(RollDampingModel::ikeda), {90.0, 0.0, 50.0}, ratios()));
-  const double keels = peak_roll_per_slope(solve_condition(prepared(RollDampingModel::ikeda, true), {90.0, 0.0, 50.0}, ratios()));
+  const double bare =
+      peak_roll_per_slope(solve_condition(prepared(RollDampingModel::ikeda), {90.0, 0.0, 50.0}, ratios()));
+  const double keels = peak_roll_per_slope(
+      solve_condition(prepared(RollDampingModel::ikeda, true), {90.0, 0.0, 50.0}, ratios()));
   std::printf("peak roll per wave slope: bare hull %.2f, with bilge keels %.2f\n", bare, keels);
   EXPECT_LT(keels, bare);
 }
@@ -92,12 +98,14 @@ TEST(RollIteration, OptionTwoWithoutQuadraticDampingReproducesTheLinearSolveExac
   const PreparedHull& h = prepared(RollDampingModel::smp_option2);
   const ConditionResult r = solve_condition(h, {90.0, 0.0, 50.0}, ratios());
   std::vector<std::string> warnings;
-  std::vector<WavelengthState> states = assemble_wavelengths(h.model, h.table, {90.0, 0.0, 50.0}, ratios(), {}, warnings);
+  std::vector<WavelengthState> states =
+      assemble_wavelengths(h.model, h.table, {90.0, 0.0, 50.0}, ratios(), {}, warnings);
   // The total is the sum of its sectional spread: equal to B2 up to the round-off of that sum.
   EXPECT_NEAR(r.roll.b44_equivalent, 2.0e7, 1e-12 * 2.0e7);
   for (std::size_t w = 0; w < states.size(); ++w) {
     solve_lateral(states[w], r.roll.b44_equivalent);
-    EXPECT_EQ(r.motion[w * 6 + 3], states[w].eta(3) / states[w].wave.wavenumber) << "lambda/L " << ratios()[w];
+    EXPECT_EQ(r.motion[w * 6 + 3], states[w].eta(3) / states[w].wave.wavenumber)
+        << "lambda/L " << ratios()[w];
   }
 }
 
@@ -106,7 +114,8 @@ TEST(RollIteration, VerticalMotionsAreBitIdenticalWithAndWithoutViscousDamping) 
   const ConditionResult a = solve_condition(prepared(RollDampingModel::none), {120.0, 0.0, 50.0}, r);
   const ConditionResult b = solve_condition(prepared(RollDampingModel::ikeda), {120.0, 0.0, 50.0}, r);
   for (std::size_t w = 0; w < r.size(); ++w) {
-    for (int j : {0, 2, 4}) EXPECT_EQ(std::memcmp(&a.motion[w * 6 + j], &b.motion[w * 6 + j], sizeof(a.motion[0])), 0);
+    for (int j : {0, 2, 4})
+      EXPECT_EQ(std::memcmp(&a.motion[w * 6 + j], &b.motion[w * 6 + j], sizeof(a.motion[0])), 0);
   }
   EXPECT_NE(a.motion[10 * 6 + 3], b.motion[10 * 6 + 3]) << "the lateral motions must feel the damping";
 }

@@ -56,8 +56,8 @@ TEST(EnergyBalance, HoldsForTheRectangleOfBeamToDraftTwo) {
 TEST(EnergyBalance, HoldsForTheTriangle) { expect_energy_balance(triangle_contour(2.0, 1.0), 1.0, true); }
 
 TEST(SemicircleRoll, ProducesNoRollMomentAboutTheWaterlinePoint) {
-  // Every pressure force on a circle passes through its centre O (docs/theory/frank-close-fit.md §5.1). With one
-  // panel per chord every panel normal passes through O, so the discrete roll terms vanish to round-off.
+  // Every pressure force on a circle passes through its centre O (docs/theory/frank-close-fit.md §5.1). With
+  // one panel per chord every panel normal passes through O, so the discrete roll terms vanish to round-off.
   CloseFitOptions options;
   options.panels_per_segment = 1;
   const double r = 1.0;

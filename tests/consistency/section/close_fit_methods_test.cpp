@@ -56,7 +56,8 @@ std::vector<RandomSection> random_sections() {
       HalfContour c;
       for (int k = 0; k < offsets; ++k) {
         const double zeta = static_cast<double>(k) / (offsets - 1);
-        c.push_back({b * (1.0 + flare * std::sin(std::numbers::pi * zeta)) * std::sqrt(1.0 - zeta * zeta), -t * zeta});
+        c.push_back({b * (1.0 + flare * std::sin(std::numbers::pi * zeta)) * std::sqrt(1.0 - zeta * zeta),
+                     -t * zeta});
       }
       c.back().y = 0.0;
       out.push_back({"flared", c, SectionKind::surface_piercing});
@@ -67,7 +68,8 @@ std::vector<RandomSection> random_sections() {
       for (int k = 0; k < offsets; ++k) {
         const double zeta = static_cast<double>(k) / (offsets - 1);
         const double waist = 1.0 - 0.8 * std::exp(-std::pow((zeta - 0.6) / 0.15, 2));
-        c.push_back({b * std::sqrt(1.0 - zeta * zeta) * (zeta < 0.6 ? waist : std::max(waist, bulb)), -t * zeta});
+        c.push_back(
+            {b * std::sqrt(1.0 - zeta * zeta) * (zeta < 0.6 ? waist : std::max(waist, bulb)), -t * zeta});
       }
       c.back().y = 0.0;
       out.push_back({"bulbous", c, SectionKind::surface_piercing});
@@ -94,11 +96,13 @@ double method_difference(const SectionSolution& fast, const SectionSolution& ref
   const double scale = std::max({std::abs(r.a22), std::abs(r.a33), std::abs(r.b22), std::abs(r.b33)});
   double worst = 0.0;
   const auto check = [&](double x, double y, double s) { worst = std::max(worst, std::abs(x - y) / s); };
-  check(f.a22, r.a22, scale), check(f.a33, r.a33, scale), check(f.b22, r.b22, scale), check(f.b33, r.b33, scale);
+  check(f.a22, r.a22, scale), check(f.a33, r.a33, scale), check(f.b22, r.b22, scale),
+      check(f.b33, r.b33, scale);
   check(f.a24, r.a24, scale * b), check(f.a42, r.a42, scale * b), check(f.b24, r.b24, scale * b);
   check(f.b42, r.b42, scale * b), check(f.a44, r.a44, scale * b * b), check(f.b44, r.b44, scale * b * b);
-  for (const auto& [x, y] : {std::pair{&fast.psi_heave, &ref.psi_heave}, std::pair{&fast.psi_sway, &ref.psi_sway},
-                             std::pair{&fast.psi_roll, &ref.psi_roll}}) {
+  for (const auto& [x, y] :
+       {std::pair{&fast.psi_heave, &ref.psi_heave}, std::pair{&fast.psi_sway, &ref.psi_sway},
+        std::pair{&fast.psi_roll, &ref.psi_roll}}) {
     const double m = y->cwiseAbs().maxCoeff();
     worst = std::max(worst, (*x - *y).cwiseAbs().maxCoeff() / m);
   }

@@ -121,8 +121,9 @@ TEST(SectionTableExtrapolation, MatchesDirectSolvesBelowTheGrid) {
     const SectionState c1 = table.at(s, input.omegas[1]);
     const double beam = 2.0 * input.contours[s].front().y;
     const bool piercing = input.kinds[s] == SectionKind::surface_piercing;
-    const double a33_slope_gap =
-        piercing ? std::abs((c1.coefficients.a33 - c0.coefficients.a33) / (u1 - u0) + 2.0 * kRho * beam * beam / std::numbers::pi) : 0.0;
+    const double a33_slope_gap = piercing ? std::abs((c1.coefficients.a33 - c0.coefficients.a33) / (u1 - u0) +
+                                                     2.0 * kRho * beam * beam / std::numbers::pi)
+                                          : 0.0;
     for (double nondimensional : {0.1, 0.03, 0.01, 0.003}) {
       const double omega = nondimensional * std::sqrt(kG / kLpp);
       const double below = u0 - std::log(omega);
@@ -131,7 +132,9 @@ TEST(SectionTableExtrapolation, MatchesDirectSolvesBelowTheGrid) {
       const SectionCoefficients& e = exact.coefficients;
       const SectionCoefficients& c = got.coefficients;
       const std::string where = "section " + std::to_string(s) + " omega' " + std::to_string(nondimensional);
-      EXPECT_NEAR(c.a33, e.a33, kSlopeBoundMargin * a33_slope_gap * below + kAddedMassTolerance * std::abs(e.a33)) << where;
+      EXPECT_NEAR(c.a33, e.a33,
+                  kSlopeBoundMargin * a33_slope_gap * below + kAddedMassTolerance * std::abs(e.a33))
+          << where;
       for (auto [v, ref] : {std::pair{c.a22, e.a22}, std::pair{c.a44, e.a44}})
         EXPECT_NEAR(v, ref, kAddedMassTolerance * std::abs(ref)) << where;
       for (auto [v, ref] : {std::pair{c.b33, e.b33}, std::pair{c.b22, e.b22}, std::pair{c.b44, e.b44},
@@ -140,8 +143,9 @@ TEST(SectionTableExtrapolation, MatchesDirectSolvesBelowTheGrid) {
         EXPECT_NEAR(v, ref, kDampingTolerance * std::abs(ref)) << where;
       const double heave_scale = exact.psi_heave.cwiseAbs().maxCoeff();
       for (Eigen::Index k = 0; k < exact.psi_heave.size(); ++k) {
-        const double gap =
-            piercing ? std::abs((c1.psi_heave[k].real() - c0.psi_heave[k].real()) / (u1 - u0) + 2.0 * beam / std::numbers::pi) : 0.0;
+        const double gap = piercing ? std::abs((c1.psi_heave[k].real() - c0.psi_heave[k].real()) / (u1 - u0) +
+                                               2.0 * beam / std::numbers::pi)
+                                    : 0.0;
         EXPECT_LT(std::abs(got.psi_heave[k] - exact.psi_heave[k]),
                   kSlopeBoundMargin * gap * below + kAddedMassTolerance * heave_scale)
             << where << " panel " << k;

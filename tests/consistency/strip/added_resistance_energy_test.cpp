@@ -113,7 +113,8 @@ TEST(AddedResistance, IsTheRadiatedEnergyPerEncounterPeriodOverTheDistanceTheWav
   const WavelengthState& st = states[0];
   const AddedResistance r = gerritsma_beukelman(st, h.prepared.model, sectional_mean_drafts(h.ship.hull));
   const double period = 2.0 * std::numbers::pi / st.wave.encounter_frequency;
-  const double lambda = 2.0 * std::numbers::pi / st.wave.wavenumber, cos_mu = std::cos(150.0 * std::numbers::pi / 180.0);
+  const double lambda = 2.0 * std::numbers::pi / st.wave.wavenumber,
+               cos_mu = std::cos(150.0 * std::numbers::pi / 180.0);
   EXPECT_GT(r.radiated_power, 0.0);
   EXPECT_NEAR(r.force * lambda / -cos_mu, r.radiated_power * period,
               kPowerTolerance * r.radiated_power * period);

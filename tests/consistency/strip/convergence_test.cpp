@@ -32,8 +32,8 @@ TEST(WigleyIConvergence, HeaveAndPitchConvergeAsStationsAreRefined) {
   const HeavePitch a = solve(11, 17, 0), b = solve(21, 17, 0), c = solve(41, 17, 0);
   const double heave_ratio = std::abs(b.heave - a.heave) / std::abs(c.heave - b.heave);
   const double pitch_ratio = std::abs(b.pitch - a.pitch) / std::abs(c.pitch - b.pitch);
-  std::printf("stations 11/21/41: heave %.4f %.4f %.4f (ratio %.2f), pitch %.4f %.4f %.4f (ratio %.2f)\n", a.heave, b.heave, c.heave,
-              heave_ratio, a.pitch, b.pitch, c.pitch, pitch_ratio);
+  std::printf("stations 11/21/41: heave %.4f %.4f %.4f (ratio %.2f), pitch %.4f %.4f %.4f (ratio %.2f)\n",
+              a.heave, b.heave, c.heave, heave_ratio, a.pitch, b.pitch, c.pitch, pitch_ratio);
   EXPECT_GT(heave_ratio, kStationRatio);
   EXPECT_GT(pitch_ratio, kStationRatio);
 }
@@ -42,8 +42,9 @@ TEST(WigleyIConvergence, HeaveAndPitchConvergeAsPanelsAreRefined) {
   const HeavePitch a = solve(21, 9, 1), b = solve(21, 9, 2), c = solve(21, 9, 4);
   const double heave_ratio = std::abs(b.heave - a.heave) / std::abs(c.heave - b.heave);
   const double pitch_ratio = std::abs(b.pitch - a.pitch) / std::abs(c.pitch - b.pitch);
-  std::printf("panels per segment 1/2/4: heave %.4f %.4f %.4f (ratio %.2f), pitch %.4f %.4f %.4f (ratio %.2f)\n", a.heave, b.heave,
-              c.heave, heave_ratio, a.pitch, b.pitch, c.pitch, pitch_ratio);
+  std::printf(
+      "panels per segment 1/2/4: heave %.4f %.4f %.4f (ratio %.2f), pitch %.4f %.4f %.4f (ratio %.2f)\n",
+      a.heave, b.heave, c.heave, heave_ratio, a.pitch, b.pitch, c.pitch, pitch_ratio);
   EXPECT_GT(heave_ratio, kPanelRatio);
   EXPECT_GT(pitch_ratio, kPanelRatio);
 }

@@ -69,12 +69,15 @@ TEST(FollowingSeas, NegativeEncounterFrequencyIsTheConjugateOfThePositiveProblem
   auto sections = [&](std::vector<SectionState>& states) {
     std::vector<StripWaveSection> out;
     for (std::size_t s = 0; s < states.size(); ++s) {
-      out.push_back({h.prepared.model.spans[s], &h.prepared.table.panels(s), &states[s].psi_sway, &states[s].psi_heave, &states[s].psi_roll});
+      out.push_back({h.prepared.model.spans[s], &h.prepared.table.panels(s), &states[s].psi_sway,
+                     &states[s].psi_heave, &states[s].psi_roll});
     }
     return out;
   };
-  const Matrix6cd t_negative = radiation_matrix({h.prepared.model.spans, coefficients, -omega, speed, std::nullopt, 0.0});
-  const Matrix6cd t_positive = radiation_matrix({h.prepared.model.spans, coefficients, omega, speed, std::nullopt, 0.0});
+  const Matrix6cd t_negative =
+      radiation_matrix({h.prepared.model.spans, coefficients, -omega, speed, std::nullopt, 0.0});
+  const Matrix6cd t_positive =
+      radiation_matrix({h.prepared.model.spans, coefficients, omega, speed, std::nullopt, 0.0});
   EXPECT_LT((t_negative - t_positive.conjugate()).norm(), 1e-12 * t_positive.norm());
 
   IncidentWave mirrored = wave;
@@ -82,8 +85,10 @@ TEST(FollowingSeas, NegativeEncounterFrequencyIsTheConjugateOfThePositiveProblem
   mirrored.kx = -wave.kx;
   mirrored.ky = -wave.ky;
   mirrored.encounter_frequency = omega;
-  const Vector6cd f_negative = wave_excitation({sections(conjugate), wave, 1025.0, g, speed, std::nullopt, 0.0}).total();
-  const Vector6cd f_positive = wave_excitation({sections(direct), mirrored, 1025.0, g, speed, std::nullopt, 0.0}).total();
+  const Vector6cd f_negative =
+      wave_excitation({sections(conjugate), wave, 1025.0, g, speed, std::nullopt, 0.0}).total();
+  const Vector6cd f_positive =
+      wave_excitation({sections(direct), mirrored, 1025.0, g, speed, std::nullopt, 0.0}).total();
   EXPECT_LT((f_negative - f_positive.conjugate()).norm(), 1e-12 * f_positive.norm());
 }
 

@@ -26,25 +26,30 @@ engine::ModelOptions wave_following_model() {
 }
 
 const test::SolvedHull& hull() {
-  static const test::SolvedHull h = test::wigley_case({}, 21, 9, {180.0, 90.0}, {0.0, 0.3}, {kLongRatio, 2 * kLongRatio}, 30,
-                                                      {}, false, wave_following_model());
+  static const test::SolvedHull h =
+      test::wigley_case({}, 21, 9, {180.0, 90.0}, {0.0, 0.3}, {kLongRatio, 2 * kLongRatio}, 30, {}, false,
+                        wave_following_model());
   return h;
 }
 
-std::complex<double> mode(const ConditionResult& r, std::size_t w, int j) { return r.motion[w * kDegreesOfFreedom + j]; }
+std::complex<double> mode(const ConditionResult& r, std::size_t w, int j) {
+  return r.motion[w * kDegreesOfFreedom + j];
+}
 double lag_deg(std::complex<double> x) { return -std::arg(x) * 180.0 / std::numbers::pi; }
 
 class HeadSeas : public ::testing::TestWithParam<double> {};
 
 TEST_P(HeadSeas, HeaveTendsToOneInPhaseAndPitchToOneLeadingByNinetyDegrees) {
-  const ConditionResult r = solve_condition(hull().prepared, {180.0, GetParam(), 50.0}, {kLongRatio, 2 * kLongRatio});
+  const ConditionResult r =
+      solve_condition(hull().prepared, {180.0, GetParam(), 50.0}, {kLongRatio, 2 * kLongRatio});
   ASSERT_EQ(r.status, ConditionStatus::ok) << r.message;
   EXPECT_NEAR(std::abs(mode(r, 0, 2)), 1.0, kVerticalTolerance);
   EXPECT_NEAR(lag_deg(mode(r, 0, 2)), 0.0, kPhaseToleranceDeg);
   // P-frame pitch (bow up) leads the crest at the origin: eta5 -> +i k zeta_a, lag -90 deg.
   EXPECT_NEAR(std::abs(mode(r, 0, 4)), 1.0, kVerticalTolerance);
   EXPECT_NEAR(lag_deg(mode(r, 0, 4)), -90.0, kPhaseToleranceDeg);
-  EXPECT_LT(std::abs(std::abs(mode(r, 1, 2)) - 1.0), std::abs(std::abs(mode(r, 0, 2)) - 1.0) + 1e-3) << "heave converges";
+  EXPECT_LT(std::abs(std::abs(mode(r, 1, 2)) - 1.0), std::abs(std::abs(mode(r, 0, 2)) - 1.0) + 1e-3)
+      << "heave converges";
   for (int j : {1, 3, 5}) EXPECT_LT(std::abs(mode(r, 0, j)), 1e-9) << "no lateral motion in head seas";
 }
 

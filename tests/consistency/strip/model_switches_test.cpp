@@ -25,15 +25,18 @@ constexpr double kEffectRelativeAtSpeed = 0.25;
 
 double pitch_per_slope(const ConditionResult& r) { return std::abs(r.motion[4]); }
 
-test::SolvedHull wigley(double zg_minus_zb, const ModelOptions& model, const std::vector<double>& froude_numbers) {
+test::SolvedHull wigley(double zg_minus_zb, const ModelOptions& model,
+                        const std::vector<double>& froude_numbers) {
   const test::WigleyParticulars w;
   Hull hull = test::wigley_hull(w, 21, 9, 1025.0);
   const Buoyancy b = compute_buoyancy(hull);
-  const WholeShipMass mass{1025.0 * b.volume, 0.35 * w.beam, 0.25 * w.lpp, 0.25 * w.lpp, 0.0, b.zb + zg_minus_zb, std::nullopt};
+  const WholeShipMass mass{1025.0 * b.volume,  0.35 * w.beam, 0.25 * w.lpp, 0.25 * w.lpp, 0.0,
+                           b.zb + zg_minus_zb, std::nullopt};
   const std::vector<double> headings{180.0}, ratios{kLongRatio};
   ShipModel ship{"wigley", hull, mass, {}, {headings, froude_numbers, {50.0}, ratios}, {}, model, {}};
-  SectionTable table = build_section_table(section_table_input(
-      hull, test::focused_frequency_grid(hull, headings, froude_numbers, ratios, 30), IrregularFrequencyMode::lid, {}));
+  SectionTable table = build_section_table(
+      section_table_input(hull, test::focused_frequency_grid(hull, headings, froude_numbers, ratios, 30),
+                          IrregularFrequencyMode::lid, {}));
   PreparedHull prepared = make_prepared_hull(ship, std::move(table));
   return {std::move(ship), std::move(prepared)};
 }
@@ -127,9 +130,10 @@ TEST(ModelSwitches, LeaveTheSectionalLoadsClosedInEveryCombination) {
       model.pitch_restoring_volume_term = volume;
       const test::LoadsCase c = test::loads_case(hull, masses, {135.0}, {0.2}, {1.0, 2.0}, 12, false, model);
       for (const WavelengthState& s : test::solved_states(c.prepared, {135.0, 0.2, 50.0}, {1.0, 2.0})) {
-        // STF's V5 leaves the moments of the longitudinal forces at the aft end (docs/theory/sea-loads.md §7).
-        const SectionalLoads loads =
-            test::closing(sectional_loads(c.prepared.model, c.ship.hull, c.prepared.table, c.masses, s), c, s);
+        // STF's V5 leaves the moments of the longitudinal forces at the aft end
+        // (docs/theory/sea-loads.md §7).
+        const SectionalLoads loads = test::closing(
+            sectional_loads(c.prepared.model, c.ship.hull, c.prepared.table, c.masses, s), c, s);
         EXPECT_LT(closure_residual(loads), kClosureTolerance)
             << "moment " << moment << ", volume term " << volume << ", lambda/L = " << s.wavelength_ratio;
       }

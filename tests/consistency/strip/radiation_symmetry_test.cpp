@@ -18,7 +18,8 @@ struct Strips {
   std::vector<SectionCoefficients> sections;
 };
 
-// Arbitrary but physical-looking 2-D data (positive a, b; reciprocal cross terms), not symmetric fore and aft.
+// Arbitrary but physical-looking 2-D data (positive a, b; reciprocal cross terms), not symmetric fore and
+// aft.
 Strips random_strips(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.2, 1.0);
@@ -61,7 +62,8 @@ TEST(RadiationCoefficients, SatisfyTimmanNewmanWithoutEndTerms) {
   const Matrix6d b = damping(forward, omega), b_rev = damping(reverse, omega);
   EXPECT_LT((a - a_rev.transpose()).cwiseAbs().maxCoeff(), kIdentity * scale_of(a));
   EXPECT_LT((b - b_rev.transpose()).cwiseAbs().maxCoeff(), kIdentity * scale_of(b));
-  EXPECT_GT(std::abs(a(2, 4) - a(4, 2)), 1e-3 * std::abs(a(2, 4))) << "the speed terms must make A35 and A53 differ";
+  EXPECT_GT(std::abs(a(2, 4) - a(4, 2)), 1e-3 * std::abs(a(2, 4)))
+      << "the speed terms must make A35 and A53 differ";
 }
 
 TEST(RadiationCoefficients, VanishInTheHeavePitchCouplingOfAForeAftSymmetricHullAtZeroSpeed) {
@@ -85,16 +87,32 @@ TEST(RadiationCoefficients, VanishInTheHeavePitchCouplingOfAForeAftSymmetricHull
 
 // STF (1970) eqs. 7-14 and 39-54 as tabulated in docs/theory/strip-theory.md §3.1 (S-frame: x forward,
 // transom at the most negative x), coded independently of the general formula.
-void stf_tables(const Strips& s, double omega, double u, std::size_t transom, double xa, Matrix6d& a, Matrix6d& b) {
+void stf_tables(const Strips& s, double omega, double u, std::size_t transom, double xa, Matrix6d& a,
+                Matrix6d& b) {
   double ia33 = 0, ib33 = 0, ixa33 = 0, ixb33 = 0, ix2a33 = 0, ix2b33 = 0;
   double ia22 = 0, ib22 = 0, ixa22 = 0, ixb22 = 0, ix2a22 = 0, ix2b22 = 0;
   double ia24 = 0, ib24 = 0, ixa24 = 0, ixb24 = 0, ia44 = 0, ib44 = 0;
   for (std::size_t i = 0; i < s.spans.size(); ++i) {
     const SectionCoefficients& c = s.sections[i];
     const double m0 = s.spans[i].moment0(), m1 = s.spans[i].moment1(), m2 = s.spans[i].moment2();
-    ia33 += c.a33 * m0; ib33 += c.b33 * m0; ixa33 += c.a33 * m1; ixb33 += c.b33 * m1; ix2a33 += c.a33 * m2; ix2b33 += c.b33 * m2;
-    ia22 += c.a22 * m0; ib22 += c.b22 * m0; ixa22 += c.a22 * m1; ixb22 += c.b22 * m1; ix2a22 += c.a22 * m2; ix2b22 += c.b22 * m2;
-    ia24 += c.a24 * m0; ib24 += c.b24 * m0; ixa24 += c.a24 * m1; ixb24 += c.b24 * m1; ia44 += c.a44 * m0; ib44 += c.b44 * m0;
+    ia33 += c.a33 * m0;
+    ib33 += c.b33 * m0;
+    ixa33 += c.a33 * m1;
+    ixb33 += c.b33 * m1;
+    ix2a33 += c.a33 * m2;
+    ix2b33 += c.b33 * m2;
+    ia22 += c.a22 * m0;
+    ib22 += c.b22 * m0;
+    ixa22 += c.a22 * m1;
+    ixb22 += c.b22 * m1;
+    ix2a22 += c.a22 * m2;
+    ix2b22 += c.b22 * m2;
+    ia24 += c.a24 * m0;
+    ib24 += c.b24 * m0;
+    ixa24 += c.a24 * m1;
+    ixb24 += c.b24 * m1;
+    ia44 += c.a44 * m0;
+    ib44 += c.b44 * m0;
   }
   const SectionCoefficients& e = s.sections[transom];
   const double w2 = omega * omega, r = u / w2, r2 = u * u / w2;

@@ -29,7 +29,8 @@ const std::array<int, 3> kStations = {11, 31, 91};
 std::array<std::complex<double>, 2> lateral_excitation(int stations, StripEnds ends) {
   constexpr double kHeading = 90.0, kRatio = 1.0;
   const Hull h = test::wigley_hull({}, stations, 9, 1025.0).with_strip_ends(ends);
-  const test::LoadsCase c = test::loads_case(h, test::displacement_masses(h), {kHeading}, {0.0}, {kRatio}, 12, false);
+  const test::LoadsCase c =
+      test::loads_case(h, test::displacement_masses(h), {kHeading}, {0.0}, {kRatio}, 12, false);
   const WavelengthState s = test::solved_states(c.prepared, {kHeading, 0.0, 50.0}, {kRatio})[0];
   return {s.excitation.total()(1), s.excitation.total()(3)};
 }
@@ -45,9 +46,9 @@ TEST(StripEnds, LateralWaveForcesConvergeAtFirstOrderWithMidpointsAndSecondWithE
     for (int i = 0; i < 3; ++i) f[i] = lateral_excitation(kStations[i], ends);
     const bool mid = ends == StripEnds::midpoints;
     std::cout << (mid ? "midpoints" : "extreme stations") << ": |F2| " << std::abs(f[0][0]) << ", "
-              << std::abs(f[1][0]) << ", " << std::abs(f[2][0]) << " (order " << observed_order(f, 0) << "); |F4| "
-              << std::abs(f[0][1]) << ", " << std::abs(f[1][1]) << ", " << std::abs(f[2][1]) << " (order "
-              << observed_order(f, 1) << ")\n";
+              << std::abs(f[1][0]) << ", " << std::abs(f[2][0]) << " (order " << observed_order(f, 0)
+              << "); |F4| " << std::abs(f[0][1]) << ", " << std::abs(f[1][1]) << ", " << std::abs(f[2][1])
+              << " (order " << observed_order(f, 1) << ")\n";
     for (int k = 0; k < 2; ++k) {
       const double error = std::abs(f[0][k] - f[2][k]);  // 11 stations against 91
       if (mid) {

@@ -83,9 +83,8 @@ void expect_closed_body_identities(const Hull& hull) {
   for (std::size_t j = 0; j + 1 < st.size(); ++j) {
     const double a = st[j].offsets.empty() ? 0.0 : 2.0 * half_area(st[j].offsets, st[j].kind);
     const double b = st[j + 1].offsets.empty() ? 0.0 : 2.0 * half_area(st[j + 1].offsets, st[j + 1].kind);
-    const double between = both_sides(s, [&](const auto& g) {
-      return g.x > st[j].x_from_fp && g.x < st[j + 1].x_from_fp ? 1.0 : 0.0;
-    });
+    const double between = both_sides(
+        s, [&](const auto& g) { return g.x > st[j].x_from_fp && g.x < st[j + 1].x_from_fp ? 1.0 : 0.0; });
     EXPECT_NEAR(between, a - b, kIdentity * area) << "between stations " << j << " and " << j + 1;
   }
 }
@@ -94,7 +93,9 @@ TEST(SurgeSurface, SatisfiesTheClosedBodyIdentitiesOnAWigleyHull) {
   expect_closed_body_identities(test::wigley_hull(test::WigleyParticulars{}, 21, 9, 1025.0));
 }
 
-TEST(SurgeSurface, SatisfiesTheClosedBodyIdentitiesOnABoxWithFlaredEnds) { expect_closed_body_identities(flared_box(21)); }
+TEST(SurgeSurface, SatisfiesTheClosedBodyIdentitiesOnABoxWithFlaredEnds) {
+  expect_closed_body_identities(flared_box(21));
+}
 
 // With a transom (IEND = 1) the surface stops at the last station: the dry transom face is missing,
 // so int n1 dS = -A_T, the transom area with the outward normal +x (aft).
@@ -113,8 +114,8 @@ TEST(SurgeSurface, LeavesTheTransomFaceOutWithEndTerms) {
 constexpr double kFroudeKrylovQuadrature = 0.01;
 TEST(SurgeSurface, GivesTheVolumeFormOfTheFroudeKrylovSurgeForce) {
   const test::WigleyParticulars w;
-  const test::SolvedHull h = test::wigley_case(w, 41, 9, {180.0}, {0.0}, {1.0, 2.0}, 12, {}, false,
-                                               ModelOptions{});
+  const test::SolvedHull h =
+      test::wigley_case(w, 41, 9, {180.0}, {0.0}, {1.0, 2.0}, 12, {}, false, ModelOptions{});
   const StripModel& m = h.prepared.model;
   for (double ratio : {1.0, 2.0}) {
     std::vector<std::string> warnings;
@@ -139,7 +140,8 @@ double asymmetric_half_breadth(double xi, double zeta) {
 double asymmetric_slope(double x, double lpp, double zeta) {  // d y / d x at fixed z, x from the FP
   constexpr double kStep = 1e-6;
   const double xi = 1.0 - 2.0 * x / lpp;
-  return (asymmetric_half_breadth(xi - kStep, zeta) - asymmetric_half_breadth(xi + kStep, zeta)) / (2.0 * kStep) * 2.0 / lpp;
+  return (asymmetric_half_breadth(xi - kStep, zeta) - asymmetric_half_breadth(xi + kStep, zeta)) /
+         (2.0 * kStep) * 2.0 / lpp;
 }
 
 // At U = 0, T_1k = -rho omega^2 int int p_k psi_3 n1 dS with p_3 = 1, p_5 = -x. The second method
@@ -151,7 +153,8 @@ struct CouplingPair {
 };
 std::vector<CouplingPair> zero_speed_coupling(int stations, int offsets, const std::vector<double>& ratios) {
   const test::WigleyParticulars w;
-  const Hull hull = formula_hull("asymmetric", w.lpp, w.beam, w.draft, stations, offsets, asymmetric_half_breadth);
+  const Hull hull =
+      formula_hull("asymmetric", w.lpp, w.beam, w.draft, stations, offsets, asymmetric_half_breadth);
   const Buoyancy b = compute_buoyancy(hull);
   WholeShipMass mass{1025.0 * b.volume, 0.35 * w.beam, 0.25 * w.lpp, 0.25 * w.lpp, 0.0, b.zb, std::nullopt};
   ShipModel ship{"asymmetric", hull, mass, {}, {{180.0}, {0.0}, {50.0}, ratios}, {}, {}, {}};
@@ -161,7 +164,8 @@ std::vector<CouplingPair> zero_speed_coupling(int stations, int offsets, const s
   const StripModel& m = p.model;
   const double origin = m.hydrostatics.origin_from_fp;
   std::vector<std::string> warnings;
-  const std::vector<WavelengthState> s = assemble_wavelengths(m, p.table, {180.0, 0.0, 50.0}, ratios, {}, warnings);
+  const std::vector<WavelengthState> s =
+      assemble_wavelengths(m, p.table, {180.0, 0.0, 50.0}, ratios, {}, warnings);
   std::vector<CouplingPair> out;
   for (const WavelengthState& st : s) {
     const double omega = st.wave.encounter_frequency;
@@ -194,10 +198,12 @@ constexpr double kSecondMethod = 0.02;
 constexpr double kVisible = 0.05;
 TEST(SurgeCoupling, GivesA13AndA15AtZeroSpeedAsTheHullSlopeIntegral) {
   const std::vector<double> ratios{0.75, 1.5};
-  const std::vector<CouplingPair> coarse = zero_speed_coupling(41, 9, ratios), fine = zero_speed_coupling(41, 17, ratios);
+  const std::vector<CouplingPair> coarse = zero_speed_coupling(41, 9, ratios),
+                                  fine = zero_speed_coupling(41, 17, ratios);
   for (std::size_t i = 0; i < ratios.size(); ++i) {
     SCOPED_TRACE("lambda/L " + std::to_string(ratios[i]));
-    EXPECT_GT(std::abs(fine[i].code13), kVisible * std::abs(fine[i].code15) / 3.0) << "A13 is not negligible (L = 3 m)";
+    EXPECT_GT(std::abs(fine[i].code13), kVisible * std::abs(fine[i].code15) / 3.0)
+        << "A13 is not negligible (L = 3 m)";
     EXPECT_LT(relative(fine[i].code13, fine[i].second13), kSecondMethod);
     EXPECT_LT(relative(fine[i].code15, fine[i].second15), kSecondMethod);
     EXPECT_LT(relative(fine[i].code13, fine[i].second13), relative(coarse[i].code13, coarse[i].second13));
@@ -213,18 +219,21 @@ TEST(SurgeCoupling, IsOddInTheSpeedForHeaveAndEvenForPitchOnASymmetricHull) {
   const test::SolvedHull h = test::wigley_case(test::WigleyParticulars{}, 21, 9, {180.0}, {0.3}, {1.0}, 12);
   const StripModel& m = h.prepared.model;
   std::vector<std::string> warnings;
-  const std::vector<WavelengthState> s = assemble_wavelengths(m, h.prepared.table, {180.0, 0.3, 50.0}, {1.0}, {}, warnings);
+  const std::vector<WavelengthState> s =
+      assemble_wavelengths(m, h.prepared.table, {180.0, 0.3, 50.0}, {1.0}, {}, warnings);
   const double speed = s[0].speed;
-  const SurgeCoupling ahead = surge_coupling(m.surge_surface, h.prepared.table, s[0].sections, s[0].wave, m.density, speed);
-  const SurgeCoupling astern = surge_coupling(m.surge_surface, h.prepared.table, s[0].sections, s[0].wave, m.density, -speed);
+  const SurgeCoupling ahead =
+      surge_coupling(m.surge_surface, h.prepared.table, s[0].sections, s[0].wave, m.density, speed);
+  const SurgeCoupling astern =
+      surge_coupling(m.surge_surface, h.prepared.table, s[0].sections, s[0].wave, m.density, -speed);
   const double scale = std::abs(ahead.pitch) / m.lpp;
   EXPECT_GT(std::abs(ahead.heave), 1e-3 * scale) << "the speed makes T13 non-zero";
   EXPECT_NEAR(std::abs(ahead.heave + astern.heave), 0.0, kMirror * scale);
   EXPECT_NEAR(std::abs(ahead.pitch - astern.pitch), 0.0, kMirror * std::abs(ahead.pitch));
 }
 
-// The heave-equivalent diffraction potential -i omega_0 E psi_3 (docs/theory/surge.md §5) against the exact 2-D
-// diffraction solution at the offsets (engine/loads/section_diffraction), both integrated over the same
+// The heave-equivalent diffraction potential -i omega_0 E psi_3 (docs/theory/surge.md §5) against the exact
+// 2-D diffraction solution at the offsets (engine/loads/section_diffraction), both integrated over the same
 // patches at U = 0: p_D = -rho i omega phi_D. Exact as k -> 0, so the difference must fall with the
 // wavelength; in head seas it is O(k T) of the force (measured 2.3 % at lambda/L 1, 0.7 % at 2), within
 // 3 % from lambda/L 1. Printed for docs/theory/surge.md.
@@ -238,7 +247,8 @@ TEST(SurgeCoupling, DiffractionForceAgreesWithTheExactTwoDimensionalSolutionInLo
     const StripModel& m = h.prepared.model;
     const Hull& hull = h.prepared.hull;
     std::vector<std::string> warnings;
-    const std::vector<WavelengthState> s = assemble_wavelengths(m, h.prepared.table, {heading, 0.0, 50.0}, ratios, {}, warnings);
+    const std::vector<WavelengthState> s =
+        assemble_wavelengths(m, h.prepared.table, {heading, 0.0, 50.0}, ratios, {}, warnings);
     for (std::size_t r = 0; r < ratios.size(); ++r) {
       const IncidentWave& wave = s[r].wave;
       std::vector<std::vector<cd>> even(hull.strips().size());
@@ -246,8 +256,10 @@ TEST(SurgeCoupling, DiffractionForceAgreesWithTheExactTwoDimensionalSolutionInLo
         const Station& st = hull.stations()[hull.strips()[k].station];
         std::vector<Point2> at = st.offsets;
         for (const Point2& q : st.offsets) at.push_back({-q.y, q.z});
-        const std::vector<cd> phi = diffraction_potential(st.offsets, st.kind, wave, m.density, m.gravity, h.prepared.table.solve_options(), at);
-        for (std::size_t i = 0; i < st.offsets.size(); ++i) even[k].push_back(0.5 * (phi[i] + phi[st.offsets.size() + i]));
+        const std::vector<cd> phi = diffraction_potential(st.offsets, st.kind, wave, m.density, m.gravity,
+                                                          h.prepared.table.solve_options(), at);
+        for (std::size_t i = 0; i < st.offsets.size(); ++i)
+          even[k].push_back(0.5 * (phi[i] + phi[st.offsets.size() + i]));
       }
       cd exact = 0.0;
       const cd iw(0.0, wave.encounter_frequency);
@@ -257,9 +269,11 @@ TEST(SurgeCoupling, DiffractionForceAgreesWithTheExactTwoDimensionalSolutionInLo
         exact -= 2.0 * g.n1_area * (-m.density * iw * phi * std::exp(cd(0.0, -wave.kx * g.x)));
       }
       const cd approx = s[r].excitation.diffraction(0), fk = s[r].excitation.froude_krylov(0);
-      std::printf("heading %.0f lambda/L %.1f: FK %.4g, exact %.4g%+.4gi, approx %.4g%+.4gi, |diff|/|exact| %.3f, |diff|/|FK| %.3f\n",
-                  heading, ratios[r], std::abs(fk), exact.real(), exact.imag(), approx.real(), approx.imag(),
-                  std::abs(approx - exact) / std::abs(exact), std::abs(approx - exact) / std::abs(fk));
+      std::printf(
+          "heading %.0f lambda/L %.1f: FK %.4g, exact %.4g%+.4gi, approx %.4g%+.4gi, |diff|/|exact| %.3f, "
+          "|diff|/|FK| %.3f\n",
+          heading, ratios[r], std::abs(fk), exact.real(), exact.imag(), approx.real(), approx.imag(),
+          std::abs(approx - exact) / std::abs(exact), std::abs(approx - exact) / std::abs(fk));
       const double difference = std::abs(approx - exact) / std::abs(exact);
       EXPECT_LT(difference, previous) << "heading " << heading << " lambda/L " << ratios[r];
       if (heading == 180.0 && ratios[r] >= 1.0) {
@@ -283,7 +297,8 @@ TEST(SurgeModels, FollowTheOrbitalMotionInLongHeadWaves) {
   for (SurgeModel model : {SurgeModel::strip_pressure, SurgeModel::soding_uncoupled}) {
     ModelOptions options;
     options.surge = model;
-    const test::SolvedHull h = test::wigley_case(test::WigleyParticulars{}, 21, 9, {180.0}, {0.0}, ratios, 30, {}, false, options);
+    const test::SolvedHull h =
+        test::wigley_case(test::WigleyParticulars{}, 21, 9, {180.0}, {0.0}, ratios, 30, {}, false, options);
     SolveOptions with_coefficients;
     with_coefficients.coefficients = true;
     const ConditionResult r = solve_condition(h.prepared, {180.0, 0.0, 50.0}, ratios, with_coefficients);
@@ -291,15 +306,16 @@ TEST(SurgeModels, FollowTheOrbitalMotionInLongHeadWaves) {
     const StripModel& m = h.prepared.model;
     double departure[2];
     for (std::size_t w = 0; w < 2; ++w) {
-      const double b11_over_omega = r.damping[w * kDegreesOfFreedom * kDegreesOfFreedom] / r.encounter_frequency[w];
+      const double b11_over_omega =
+          r.damping[w * kDegreesOfFreedom * kDegreesOfFreedom] / r.encounter_frequency[w];
       EXPECT_EQ(b11_over_omega, 0.0);
       const cd expected =
           cd(0.0, -m.density * m.hydrostatics.volume) / cd(m.mass.mass + m.surge_added_mass, -b11_over_omega);
       const cd eta1 = r.motion[w * kDegreesOfFreedom];
       departure[w] = std::abs(eta1 - expected) / std::abs(expected);
       std::printf("surge %s lambda/L %.0f: eta1 %.4f%+.4fi, limit %.4f%+.4fi, B11/(omega M) %.4f\n",
-                  model == SurgeModel::soding_uncoupled ? "soding_uncoupled" : "strip_pressure", ratios[w], eta1.real(),
-                  eta1.imag(), expected.real(), expected.imag(), b11_over_omega / m.mass.mass);
+                  model == SurgeModel::soding_uncoupled ? "soding_uncoupled" : "strip_pressure", ratios[w],
+                  eta1.real(), eta1.imag(), expected.real(), expected.imag(), b11_over_omega / m.mass.mass);
     }
     EXPECT_LT(departure[0], kWaveFollowing);
     EXPECT_GT(departure[0] / departure[1], kFirstOrderInK);
@@ -314,10 +330,12 @@ TEST(SurgeSwitch, ChangesSurgeOnlyAndKeepsTheOldSurgeRowWhenUncoupled) {
   const test::WigleyParticulars w;
   const Hull hull = test::wigley_hull(w, 21, 9, 1025.0);
   const Buoyancy b = compute_buoyancy(hull);
-  const WholeShipMass mass{1025.0 * b.volume, 0.35 * w.beam, 0.25 * w.lpp, 0.25 * w.lpp, 0.0, 0.0, std::nullopt};
+  const WholeShipMass mass{1025.0 * b.volume, 0.35 * w.beam, 0.25 * w.lpp, 0.25 * w.lpp, 0.0, 0.0,
+                           std::nullopt};
   const std::vector<double> ratios{0.75, 1.0, 1.25, 1.5, 2.0};
   const std::vector<double> grid = test::focused_frequency_grid(hull, {180.0}, {0.2}, ratios, 20);
-  const SectionTable table = build_section_table(section_table_input(hull, grid, IrregularFrequencyMode::lid, {}));
+  const SectionTable table =
+      build_section_table(section_table_input(hull, grid, IrregularFrequencyMode::lid, {}));
   ModelOptions old_surge;
   old_surge.surge = SurgeModel::soding_uncoupled;
   const ShipModel coupled{"wigley", hull, mass, {}, {{180.0}, {0.2}, {50.0}, ratios}, {}, {}, {}};

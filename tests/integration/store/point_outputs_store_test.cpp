@@ -35,9 +35,9 @@ using Vector3cd = Eigen::Matrix<cd, 3, 1>;
 // The closed form and the store both multiply a few doubles: agreement to round-off.
 constexpr double kRoundOff = 1e-12;
 // Long waves: the ship follows the wave, the terms k x of the wave and of heave, pitch and roll
-// cancel, and the relative motion is O(k T) + O((k Lpp)^2) (docs/theory/point-motion.md §4): below (k Lpp)^2 at
-// lambda/Lpp = 100, and smaller there than at lambda/Lpp = 50. (It falls by 2.3-2.7 in head and bow
-// seas, and in beam seas by 2.7-3.4 at Fn 0 but 1.4-1.6 at Fn 0.2, where it is 5e-5 of the wave.)
+// cancel, and the relative motion is O(k T) + O((k Lpp)^2) (docs/theory/point-motion.md §4): below (k Lpp)^2
+// at lambda/Lpp = 100, and smaller there than at lambda/Lpp = 50. (It falls by 2.3-2.7 in head and bow seas,
+// and in beam seas by 2.7-3.4 at Fn 0 but 1.4-1.6 at Fn 0.2, where it is 5e-5 of the wave.)
 constexpr double kLongWaveRatio = 100.0;
 constexpr double kHalfLongWaveRatio = 50.0;
 constexpr double kMinimumFallOnDoubling = 1.2;

@@ -2,7 +2,6 @@
 // loads, pressures and coefficients) still gives the store made before the speed work, to 0.5 % of
 // each variable's scale; and one and two threads give byte-identical stores.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <algorithm>
@@ -34,8 +33,8 @@ constexpr double kReferenceAgreement = 0.005;
 std::string run_reference_config(int threads) {
   const SweepConfig config = read_sweep_config((kFolder / "benchmark-reference.toml").string());
   SweepRequest request;
-  request.store = (fs::temp_directory_path() / ("seasweep-benchmark-reference-" + std::to_string(::getpid()) + "-" +
-                                                std::to_string(threads) + ".h5"))
+  request.store = (fs::temp_directory_path() / ("seasweep-benchmark-reference-" + std::to_string(::getpid()) +
+                                                "-" + std::to_string(threads) + ".h5"))
                       .string();
   request.overwrite = true;
   request.threads = threads;
@@ -75,9 +74,12 @@ struct Layout {
 
 std::size_t component_of(const Layout& l, std::size_t m) {
   switch (l.component) {
-    case Layout::Component::load: return m % 5;
-    case Layout::Component::single: return 0;
-    default: return m;
+    case Layout::Component::load:
+      return m % 5;
+    case Layout::Component::single:
+      return 0;
+    default:
+      return m;
   }
 }
 
@@ -85,19 +87,27 @@ std::string describe(const Layout& l, std::size_t m) {
   static const char* dof[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   static const char* load[] = {"V2", "V3", "V4", "V5", "V6"};
   switch (l.component) {
-    case Layout::Component::dof: return dof[m];
-    case Layout::Component::load: return std::string(load[m % 5]) + " at cut " + std::to_string(m / 5 + 1);
-    case Layout::Component::single: return "point " + std::to_string(m + 1);
-    case Layout::Component::matrix: return std::string(dof[m / 6]) + "-" + dof[m % 6];
+    case Layout::Component::dof:
+      return dof[m];
+    case Layout::Component::load:
+      return std::string(load[m % 5]) + " at cut " + std::to_string(m / 5 + 1);
+    case Layout::Component::single:
+      return "point " + std::to_string(m + 1);
+    case Layout::Component::matrix:
+      return std::string(dof[m / 6]) + "-" + dof[m % 6];
   }
   return {};
 }
 
 std::vector<Layout> compared_layouts(const StoreSpec& spec) {
-  const std::size_t cuts = spec.hulls.front().cut_x.size(), points = spec.hulls.front().pressure_point_x.size();
-  return {{"motion", 6, true, Layout::Component::dof},           {"excitation", 6, true, Layout::Component::dof},
-          {"sectional_load", cuts * 5, true, Layout::Component::load},     {"pressure", points, true, Layout::Component::single},
-          {"added_mass", 36, false, Layout::Component::matrix}, {"damping", 36, false, Layout::Component::matrix}};
+  const std::size_t cuts = spec.hulls.front().cut_x.size(),
+                    points = spec.hulls.front().pressure_point_x.size();
+  return {{"motion", 6, true, Layout::Component::dof},
+          {"excitation", 6, true, Layout::Component::dof},
+          {"sectional_load", cuts * 5, true, Layout::Component::load},
+          {"pressure", points, true, Layout::Component::single},
+          {"added_mass", 36, false, Layout::Component::matrix},
+          {"damping", 36, false, Layout::Component::matrix}};
 }
 
 std::string number(double x) {
@@ -110,7 +120,8 @@ double magnitude(const std::vector<double>& v, std::size_t i, bool is_complex) {
   return is_complex ? std::hypot(v[2 * i], v[2 * i + 1]) : std::abs(v[i]);
 }
 
-double difference(const std::vector<double>& a, const std::vector<double>& b, std::size_t i, bool is_complex) {
+double difference(const std::vector<double>& a, const std::vector<double>& b, std::size_t i,
+                  bool is_complex) {
   return is_complex ? std::hypot(a[2 * i] - b[2 * i], a[2 * i + 1] - b[2 * i + 1]) : std::abs(a[i] - b[i]);
 }
 
@@ -145,8 +156,9 @@ TEST_F(BenchmarkReference, TheStoreReproducesTheReferenceStoreInEveryTransferFun
         s = std::max(s, magnitude(ref[id], i, layout.is_complex));
       }
     const auto scale = [&](std::size_t m) {
-      return layout.component == Layout::Component::matrix ? std::sqrt(largest[(m / 6) * 7] * largest[(m % 6) * 7])
-                                                           : largest[component_of(layout, m)];
+      return layout.component == Layout::Component::matrix
+                 ? std::sqrt(largest[(m / 6) * 7] * largest[(m % 6) * 7])
+                 : largest[component_of(layout, m)];
     };
     std::map<std::size_t, double> worst;  // relative to the scale, per component
     std::size_t failures = 0;
@@ -159,15 +171,16 @@ TEST_F(BenchmarkReference, TheStoreReproducesTheReferenceStoreInEveryTransferFun
           double& wc = worst[layout.component == Layout::Component::matrix ? m : component_of(layout, m)];
           wc = std::max(wc, std::isnan(relative) ? INFINITY : relative);
           if (!(relative <= kReferenceAgreement) && ++failures <= 10) {
-            ADD_FAILURE() << layout.variable << " " << describe(layout, m) << ", " << condition_label(spec, id)
-                          << ", lambda/L " << number(spec.wavelength_ratios[w]) << ": |now - reference| = " << number(d)
-                          << ", scale " << number(s) << " (" << number(100.0 * relative) << " %)";
+            ADD_FAILURE() << layout.variable << " " << describe(layout, m) << ", "
+                          << condition_label(spec, id) << ", lambda/L " << number(spec.wavelength_ratios[w])
+                          << ": |now - reference| = " << number(d) << ", scale " << number(s) << " ("
+                          << number(100.0 * relative) << " %)";
           }
         }
       }
     }
-    EXPECT_EQ(failures, 0u) << layout.variable << ": " << failures << " values beyond " << 100.0 * kReferenceAgreement
-                            << " % of their scale";
+    EXPECT_EQ(failures, 0u) << layout.variable << ": " << failures << " values beyond "
+                            << 100.0 * kReferenceAgreement << " % of their scale";
     double all = 0.0;
     std::string where;
     for (const auto& [m, r] : worst)
@@ -175,7 +188,8 @@ TEST_F(BenchmarkReference, TheStoreReproducesTheReferenceStoreInEveryTransferFun
         all = r;
         where = describe(layout, m);
       }
-    std::printf("%-11s largest difference %.2e of the scale (%s)\n", layout.variable.c_str(), all, where.c_str());
+    std::printf("%-11s largest difference %.2e of the scale (%s)\n", layout.variable.c_str(), all,
+                where.c_str());
   }
 }
 

@@ -9,8 +9,8 @@
 #include <map>
 #include <vector>
 
-#include "engine/sweep/sweep_graph.hpp"
 #include "engine/hull/hydrostatics.hpp"
+#include "engine/sweep/sweep_graph.hpp"
 #include "tests/support/sample_hulls.hpp"
 
 namespace seasweep::engine {
@@ -23,8 +23,9 @@ class MemorySink : public ResultSink {
 };
 
 // The motions of (heading, Fn, lambda/H = 50) at each of `ratios` from a sweep over `matrix`.
-std::vector<std::complex<double>> motions_in_sweep(const ShipModel& ship, const ConditionMatrix& matrix, double heading,
-                                                   double froude, const std::vector<double>& ratios) {
+std::vector<std::complex<double>> motions_in_sweep(const ShipModel& ship, const ConditionMatrix& matrix,
+                                                   double heading, double froude,
+                                                   const std::vector<double>& ratios) {
   SweepPlan plan;
   plan.hulls = {&ship};
   plan.matrix = matrix;
@@ -34,7 +35,8 @@ std::vector<std::complex<double>> motions_in_sweep(const ShipModel& ship, const 
   const auto at = [](const std::vector<double>& v, double x) {
     return static_cast<std::size_t>(std::find(v.begin(), v.end(), x) - v.begin());
   };
-  const std::size_t id = plan.grid().id({0, at(matrix.headings_deg, heading), at(matrix.froude_numbers, froude), 0});
+  const std::size_t id =
+      plan.grid().id({0, at(matrix.headings_deg, heading), at(matrix.froude_numbers, froude), 0});
   const ConditionResult& r = sink.results.at(id);
   EXPECT_EQ(r.status, ConditionStatus::ok) << r.message;
   std::vector<std::complex<double>> out;
@@ -51,13 +53,22 @@ TEST(SweepGridIndependence, HeadSeasAtFroudePointTwoAgreeAloneAndInAWiderSweep) 
   const Buoyancy buoyancy = compute_buoyancy(hull);
   AnalysisOptions options;
   options.frequency_grid.count = 16;
-  const ShipModel ship{"wigley", hull, WholeShipMass{1025.0 * buoyancy.volume, 0.105, 0.75, 0.75, 0.0, buoyancy.zb, std::nullopt}, {}, {}, options, {}, {}};
+  const ShipModel ship{
+      "wigley",
+      hull,
+      WholeShipMass{1025.0 * buoyancy.volume, 0.105, 0.75, 0.75, 0.0, buoyancy.zb, std::nullopt},
+      {},
+      {},
+      options,
+      {},
+      {}};
   const std::vector<double> ratios{0.5, 0.75, 1.0, 1.25, 1.5, 2.0};
   // Alone: head seas, Fn 0.2, these wavelengths only (|omega_e| sqrt(L/g) 1.9-5.1).
   const ConditionMatrix alone{{180.0}, {0.2}, {50.0}, ratios};
   // Together with following seas at Fn 0.4 (omega_e through zero at lambda/L = 1.0) and shorter and
   // longer waves (|omega_e| sqrt(L/g) up to 11.8).
-  const ConditionMatrix wider{{180.0, 0.0}, {0.2, 0.4}, {50.0}, {0.3, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0, 4.0, 8.0}};
+  const ConditionMatrix wider{
+      {180.0, 0.0}, {0.2, 0.4}, {50.0}, {0.3, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0, 4.0, 8.0}};
   const auto a = motions_in_sweep(ship, alone, 180.0, 0.2, ratios);
   const auto b = motions_in_sweep(ship, wider, 180.0, 0.2, ratios);
   ASSERT_EQ(a.size(), b.size());

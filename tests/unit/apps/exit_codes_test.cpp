@@ -11,7 +11,8 @@ namespace seasweep::apps {
 namespace {
 
 TEST(ExitCodeFor, InputConfigModelOutputAndNumericalErrorsAreInputErrors) {
-  EXPECT_EQ(exit_code_for(io::InputError({"deck.dck", 5, 5, "NSTA", 1, 5}, "x", "an integer")), kExitInputError);
+  EXPECT_EQ(exit_code_for(io::InputError({"deck.dck", 5, 5, "NSTA", 1, 5}, "x", "an integer")),
+            kExitInputError);
   EXPECT_EQ(exit_code_for(io::ConfigError("sweep.toml: bad")), kExitInputError);
   EXPECT_EQ(exit_code_for(io::OutputError("out.csv: cannot write")), kExitInputError);
   EXPECT_EQ(exit_code_for(engine::ModelError("mass", "negative")), kExitInputError);

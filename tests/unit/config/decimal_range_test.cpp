@@ -12,7 +12,9 @@ namespace {
 double decimal(const std::string& text) { return std::strtod(text.c_str(), nullptr); }
 
 // "x.yyy" for a value in thousandths.
-std::string thousandths_text(int t) { return std::to_string(t / 1000) + "." + std::to_string(1000 + t % 1000).substr(1); }
+std::string thousandths_text(int t) {
+  return std::to_string(t / 1000) + "." + std::to_string(1000 + t % 1000).substr(1);
+}
 
 TEST(DecimalRange, ACountRangeWithADecimalStepGivesTheDoublesOfItsDecimals) {
   // Issue #15: 0.25 + 7 * (3.175 - 0.25) / 39 was 0.77499999999999991.
@@ -60,7 +62,9 @@ TEST(DecimalRange, ACountRangeFindsTheDecimalStepBelowTheInputsPlaces) {
   EXPECT_EQ(v[3], 0.275);
 }
 
-TEST(DecimalRange, ACountOfOneGivesTheStart) { EXPECT_EQ(range_by_count(0.7, 0.7, 1), std::vector<double>{0.7}); }
+TEST(DecimalRange, ACountOfOneGivesTheStart) {
+  EXPECT_EQ(range_by_count(0.7, 0.7, 1), std::vector<double>{0.7});
+}
 
 TEST(DecimalRange, BinaryFractionsFallBackToTheStepsMultiples) {
   // 1/3 as a double has 16 significant digits: as a decimal it needs more places than fit exactly.

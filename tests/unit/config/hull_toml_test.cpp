@@ -79,9 +79,11 @@ TEST(HullToml, EndTermsNeedTheTransomAtTheLastSection) {
   EXPECT_EQ(read_hull_toml_text(with_options, "t.toml").options.transom_section, 1);  // omitted: the last
   EXPECT_EQ(read_hull_toml_text(with_options + "transom_section = 1\n", "t.toml").options.transom_section, 1);
   const std::string e = error_of(with_options + "transom_section = 0\n");
-  EXPECT_NE(e.find("bad.toml:25:19: options.transom_section: found 0; expected 1, the last section (end_terms = true; "
-                   "another section would count the stern twice)"),
-            std::string::npos)
+  EXPECT_NE(
+      e.find(
+          "bad.toml:25:19: options.transom_section: found 0; expected 1, the last section (end_terms = true; "
+          "another section would count the stern twice)"),
+      std::string::npos)
       << e;
 }
 
@@ -111,7 +113,8 @@ std::string with(std::string text, const std::string& old, const std::string& re
 
 TEST(HullToml, RefusesControlCharactersInTheNameAndTitle) {
   for (const char* escaped : {"\\t", "\\n", "\\r", "\\u001b", "\\u0000"}) {
-    const std::string e = error_of(with(kMinimal, "name = \"tiny\"", std::string("name = \"ti") + escaped + "ny\""));
+    const std::string e =
+        error_of(with(kMinimal, "name = \"tiny\"", std::string("name = \"ti") + escaped + "ny\""));
     EXPECT_NE(e.find("bad.toml:2:8: name: holds"), std::string::npos) << escaped << ": " << e;
   }
   const std::string e = error_of(with(kMinimal, "name = \"tiny\"", "name = \"tiny\"\ntitle = \"a\\tb\""));
@@ -124,13 +127,18 @@ TEST(HullToml, RefusesANegativeMassWhenTheFileIsRead) {
 }
 
 TEST(HullToml, RefusesABeamThatContradictsTheOffsetsAndAnAbsurdMetacentricHeight) {
-  EXPECT_NE(error_of(with(kMinimal, "beam_m = 2.0", "beam_m = 20.0")).find("BEAM 20 m contradicts the offsets"), std::string::npos);
-  EXPECT_NE(error_of(with(kMinimal, "zg_m = -0.2", "zg_m = 1000000.0")).find("metacentric height"), std::string::npos);
+  EXPECT_NE(
+      error_of(with(kMinimal, "beam_m = 2.0", "beam_m = 20.0")).find("BEAM 20 m contradicts the offsets"),
+      std::string::npos);
+  EXPECT_NE(error_of(with(kMinimal, "zg_m = -0.2", "zg_m = 1000000.0")).find("metacentric height"),
+            std::string::npos);
 }
 
 TEST(HullToml, RefusesHeadingsOutsideZeroTo360) {
   const std::string e = error_of(std::string(kMinimal) + "\n[conditions]\nheadings_deg = [-90.0, 270.0]\n");
-  EXPECT_NE(e.find("conditions.headings_deg: found -90.0; expected headings in [0, 360) degrees"), std::string::npos) << e;
+  EXPECT_NE(e.find("conditions.headings_deg: found -90.0; expected headings in [0, 360) degrees"),
+            std::string::npos)
+      << e;
   EXPECT_EQ(e.find("found 270.0"), std::string::npos) << e;
 }
 

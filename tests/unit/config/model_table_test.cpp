@@ -2,12 +2,11 @@
 #include "io/config/model_table.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <map>
-
-#include <unistd.h>
 
 #include "io/config/hull_toml.hpp"
 #include "io/config/sweep_config.hpp"
@@ -42,11 +41,14 @@ TEST(ModelTable, AHullWithoutOneGetsTheDefaults) {
 }
 
 TEST(ModelTable, TheSurgeSwitchIsReadWrittenAndChecked) {
-  const engine::ShipModel m = read_hull_toml_text(with_model_table("surge = \"soding_uncoupled\"\n"), "box.toml");
+  const engine::ShipModel m =
+      read_hull_toml_text(with_model_table("surge = \"soding_uncoupled\"\n"), "box.toml");
   EXPECT_EQ(m.model.surge, engine::SurgeModel::soding_uncoupled);
   EXPECT_TRUE(read_hull_toml_text(write_hull_toml(m), "rewritten") == m);
   const std::string e = error_of(with_model_table("surge = \"manual\"\n"));
-  EXPECT_NE(e.find("model.surge: found 'manual'; expected \"strip_pressure\" or \"soding_uncoupled\""), std::string::npos) << e;
+  EXPECT_NE(e.find("model.surge: found 'manual'; expected \"strip_pressure\" or \"soding_uncoupled\""),
+            std::string::npos)
+      << e;
 }
 
 TEST(ModelTable, SetsEverySwitchOfAHullAndSurvivesARoundTrip) {
@@ -63,7 +65,8 @@ TEST(ModelTable, SetsEverySwitchOfAHullAndSurvivesARoundTrip) {
 TEST(ModelTable, TheStripEndsSwitchShapesTheHullsEndStripsAndTheLoadSwitchIsRead) {
   const engine::ShipModel mid = read_hull_toml_text(box_barge_text(), "box.toml");
   const engine::ShipModel ends = read_hull_toml_text(
-      with_model_table("strip_ends = \"extreme_stations\"\ndiffraction_speed_terms = \"none\"\n"), "box.toml");
+      with_model_table("strip_ends = \"extreme_stations\"\ndiffraction_speed_terms = \"none\"\n"),
+      "box.toml");
   EXPECT_EQ(mid.hull.strip_ends(), engine::StripEnds::midpoints);
   EXPECT_EQ(ends.model.strip_ends, engine::StripEnds::extreme_stations);
   EXPECT_EQ(ends.model.diffraction_speed_terms, engine::DiffractionSpeedTerms::none);
@@ -72,17 +75,26 @@ TEST(ModelTable, TheStripEndsSwitchShapesTheHullsEndStripsAndTheLoadSwitchIsRead
   EXPECT_DOUBLE_EQ(ends.hull.strips().front().begin_from_fp, ends.hull.stations().front().x_from_fp);
   EXPECT_GT(mid.hull.strips().front().begin_from_fp, mid.hull.stations().front().x_from_fp);
   EXPECT_TRUE(read_hull_toml_text(write_hull_toml(ends), "rewritten") == ends);
-  const std::string e = error_of(with_model_table("strip_ends = \"ends\"\ndiffraction_speed_terms = \"omega\"\n"));
-  EXPECT_NE(e.find("model.strip_ends: found 'ends'; expected \"midpoints\" or \"extreme_stations\""), std::string::npos) << e;
-  EXPECT_NE(e.find("model.diffraction_speed_terms: found 'omega'; expected \"stf\" or \"none\""), std::string::npos) << e;
+  const std::string e =
+      error_of(with_model_table("strip_ends = \"ends\"\ndiffraction_speed_terms = \"omega\"\n"));
+  EXPECT_NE(e.find("model.strip_ends: found 'ends'; expected \"midpoints\" or \"extreme_stations\""),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("model.diffraction_speed_terms: found 'omega'; expected \"stf\" or \"none\""),
+            std::string::npos)
+      << e;
 }
 
 TEST(ModelTable, NamesTheFileLineKeyValueAndWhatWasExpected) {
   const std::string e = error_of(with_model_table(
       "surge_pressure_pitch_moment = 1\nradii_of_gyration_axis = \"keel\"\npitch_restoring = true\n"));
   EXPECT_NE(e.find("3 problems in bad.toml"), std::string::npos) << e;
-  EXPECT_NE(e.find("model.surge_pressure_pitch_moment: found an integer; expected true or false"), std::string::npos) << e;
-  EXPECT_NE(e.find("model.radii_of_gyration_axis: found 'keel'; expected \"cg\" or \"origin\""), std::string::npos) << e;
+  EXPECT_NE(e.find("model.surge_pressure_pitch_moment: found an integer; expected true or false"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("model.radii_of_gyration_axis: found 'keel'; expected \"cg\" or \"origin\""),
+            std::string::npos)
+      << e;
   EXPECT_NE(e.find("model.pitch_restoring: unknown key"), std::string::npos) << e;
   EXPECT_NE(e.find("bad.toml:"), std::string::npos) << e;
 }
@@ -92,14 +104,16 @@ class SweepModelTable : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("seasweep-model-table-" + std::to_string(::getpid()));
     fs::create_directories(dir_);
-    std::ofstream(dir_ / "box.toml") << with_model_table("pitch_restoring_volume_term = true\nradii_of_gyration_axis = \"origin\"\n");
+    std::ofstream(dir_ / "box.toml") << with_model_table(
+        "pitch_restoring_volume_term = true\nradii_of_gyration_axis = \"origin\"\n");
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string write_config(const std::string& model_table) {
     const fs::path p = dir_ / "sweep.toml";
-    std::ofstream(p) << "[sweep]\nhulls = [\"box.toml\"]\n\n[conditions]\nheadings_deg = [180.0]\nfroude_numbers = [0.0]\n"
-                        "wave_steepness = [50.0]\nwavelength_ratios = [1.0]\n"
-                     << model_table;
+    std::ofstream(p)
+        << "[sweep]\nhulls = [\"box.toml\"]\n\n[conditions]\nheadings_deg = [180.0]\nfroude_numbers = [0.0]\n"
+           "wave_steepness = [50.0]\nwavelength_ratios = [1.0]\n"
+        << model_table;
     return p.string();
   }
   fs::path dir_;
@@ -122,7 +136,8 @@ TEST_F(SweepModelTable, IsOptionalAndValidatedLikeTheHullFile) {
     FAIL() << "a number is not an axis";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("sweep.toml:11:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("model.radii_of_gyration_axis: found an integer; expected a string"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("model.radii_of_gyration_axis: found an integer; expected a string"),
+              std::string::npos)
         << e.what();
   }
 }

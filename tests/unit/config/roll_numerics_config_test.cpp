@@ -17,10 +17,11 @@ constexpr double kConversion = 1e-15;
 
 std::string config_with(const testing::TempDir& dir, const std::string& numerics) {
   const std::string path = dir.file("sweep.toml");
-  std::ofstream(path) << "[sweep]\nhulls = [\"" SEASWEEP_SOURCE_DIR "/configs/hulls/series60-cb070.toml\"]\n"
-                      << "[conditions]\nheadings_deg = [90.0]\nfroude_numbers = [0.0]\nwave_steepness = [50.0]\n"
-                      << "wavelength_ratios = [1.0, 2.0]\n[numerics]\n"
-                      << numerics;
+  std::ofstream(path)
+      << "[sweep]\nhulls = [\"" SEASWEEP_SOURCE_DIR "/configs/hulls/series60-cb070.toml\"]\n"
+      << "[conditions]\nheadings_deg = [90.0]\nfroude_numbers = [0.0]\nwave_steepness = [50.0]\n"
+      << "wavelength_ratios = [1.0, 2.0]\n[numerics]\n"
+      << numerics;
   return path;
 }
 
@@ -42,7 +43,8 @@ TEST(RollNumericsConfig, DefaultsToAHundredthOfADegreeAndNoStartingEstimate) {
 
 TEST(RollNumericsConfig, ReadsSmpsOneDegreeRuleAndAStartingEstimate) {
   testing::TempDir dir;
-  const SweepConfig c = read_sweep_config(config_with(dir, "roll_tolerance_deg = 1\nroll_initial_estimate_deg = 20\n"));
+  const SweepConfig c =
+      read_sweep_config(config_with(dir, "roll_tolerance_deg = 1\nroll_initial_estimate_deg = 20\n"));
   EXPECT_NEAR(c.solve_options.roll_tolerance, std::numbers::pi / 180.0, kConversion);
   ASSERT_TRUE(c.solve_options.roll_initial_estimate.has_value());
   EXPECT_NEAR(*c.solve_options.roll_initial_estimate, 20.0 * std::numbers::pi / 180.0, kConversion);
@@ -51,13 +53,16 @@ TEST(RollNumericsConfig, ReadsSmpsOneDegreeRuleAndAStartingEstimate) {
 TEST(RollNumericsConfig, RefusesAStartingEstimateThatIsNotPositiveOrNotBelowTheBound) {
   testing::TempDir dir;
   for (const char* bad : {"0", "-3", "45", "90"}) {
-    const std::string e = error_of(config_with(dir, std::string("roll_initial_estimate_deg = ") + bad + "\n"));
+    const std::string e =
+        error_of(config_with(dir, std::string("roll_initial_estimate_deg = ") + bad + "\n"));
     EXPECT_NE(e.find("numerics.roll_initial_estimate_deg: found"), std::string::npos) << bad << ": " << e;
     EXPECT_NE(e.find("< 45"), std::string::npos) << bad << ": " << e;
   }
   for (const char* bad : {"nan", "inf"}) {
-    const std::string e = error_of(config_with(dir, std::string("roll_initial_estimate_deg = ") + bad + "\n"));
-    EXPECT_NE(e.find("numerics.roll_initial_estimate_deg: found a non-finite value"), std::string::npos) << bad << ": " << e;
+    const std::string e =
+        error_of(config_with(dir, std::string("roll_initial_estimate_deg = ") + bad + "\n"));
+    EXPECT_NE(e.find("numerics.roll_initial_estimate_deg: found a non-finite value"), std::string::npos)
+        << bad << ": " << e;
   }
 }
 

@@ -13,13 +13,16 @@
 namespace seasweep::io {
 namespace {
 
-const std::string kSeries60 = SEASWEEP_SOURCE_DIR "/configs/hulls/series60-cb070.toml";  // whole-ship mass, no pressure sections
-const std::string kBoxBarge = SEASWEEP_SOURCE_DIR "/configs/hulls/box-barge.toml";       // sectional mass, pressure sections
+const std::string kSeries60 =
+    SEASWEEP_SOURCE_DIR "/configs/hulls/series60-cb070.toml";  // whole-ship mass, no pressure sections
+const std::string kBoxBarge =
+    SEASWEEP_SOURCE_DIR "/configs/hulls/box-barge.toml";  // sectional mass, pressure sections
 
 // The parts of a config, each replaceable by a bad one.
 struct Parts {
   std::string sweep = "hulls = [\"" + kSeries60 + "\"]\n";
-  std::string conditions = "headings_deg = [180.0]\nfroude_numbers = [0.0]\nwave_steepness = [50.0]\nwavelength_ratios = [1.0]\n";
+  std::string conditions =
+      "headings_deg = [180.0]\nfroude_numbers = [0.0]\nwave_steepness = [50.0]\nwavelength_ratios = [1.0]\n";
   std::string rest;  // further tables, e.g. [numerics]
 };
 
@@ -29,7 +32,9 @@ std::string write(const testing::TempDir& dir, const std::string& text) {
   return path;
 }
 
-std::string text_of(const Parts& p) { return "[sweep]\n" + p.sweep + "[conditions]\n" + p.conditions + p.rest; }
+std::string text_of(const Parts& p) {
+  return "[sweep]\n" + p.sweep + "[conditions]\n" + p.conditions + p.rest;
+}
 
 // The message of the ConfigError that reading `text` raises; fails the test if none is raised.
 std::string error_of(const std::string& text) {
@@ -46,9 +51,21 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
-Parts with_sweep(const std::string& s) { Parts p; p.sweep = s; return p; }
-Parts with_conditions(const std::string& c) { Parts p; p.conditions = c; return p; }
-Parts with_rest(const std::string& r) { Parts p; p.rest = r; return p; }
+Parts with_sweep(const std::string& s) {
+  Parts p;
+  p.sweep = s;
+  return p;
+}
+Parts with_conditions(const std::string& c) {
+  Parts p;
+  p.conditions = c;
+  return p;
+}
+Parts with_rest(const std::string& r) {
+  Parts p;
+  p.rest = r;
+  return p;
+}
 Parts with_condition(const std::string& key, const std::string& value) {
   Parts p;
   const std::size_t at = p.conditions.find(key + " = ");
@@ -71,7 +88,9 @@ TEST(SweepConfigErrors, AMissingFileIsRefused) {
   EXPECT_THROW(read_sweep_config("/nonexistent/sweep.toml"), ConfigError);
 }
 
-TEST(SweepConfigErrors, TomlThatDoesNotParseIsRefused) { EXPECT_FALSE(error_of("[sweep\nhulls = 1\n").empty()); }
+TEST(SweepConfigErrors, TomlThatDoesNotParseIsRefused) {
+  EXPECT_FALSE(error_of("[sweep\nhulls = 1\n").empty());
+}
 
 TEST(SweepConfigErrors, MissingSweepAndConditionsTablesAreRefused) {
   const std::string m = error_of("[outputs]\nmotions = true\n");
@@ -133,8 +152,10 @@ TEST(SweepConfigErrors, RepeatedAxisValuesAreRefused) {
 
 TEST(SweepConfigErrors, NegativeFroudeNumbersAndNonPositiveSteepnessOrRatiosAreRefused) {
   expect_refused(with_condition("froude_numbers", "[-0.1]"), "expected Froude numbers >= 0");
-  expect_refused(with_condition("wave_steepness", "[0.0]"), "conditions.wave_steepness: found 0.0; expected values > 0");
-  expect_refused(with_condition("wavelength_ratios", "[-1.0, 1.0]"), "conditions.wavelength_ratios: found -1.0; expected values > 0");
+  expect_refused(with_condition("wave_steepness", "[0.0]"),
+                 "conditions.wave_steepness: found 0.0; expected values > 0");
+  expect_refused(with_condition("wavelength_ratios", "[-1.0, 1.0]"),
+                 "conditions.wavelength_ratios: found -1.0; expected values > 0");
 }
 
 TEST(SweepConfigErrors, BadRangeTablesAreRefused) {
@@ -142,9 +163,12 @@ TEST(SweepConfigErrors, BadRangeTablesAreRefused) {
   expect_refused(with_condition(axis, "{ stop = 3.0, step = 0.5 }"), "start: missing");
   expect_refused(with_condition(axis, "{ start = 0.5, step = 0.5 }"), "stop: missing");
   expect_refused(with_condition(axis, "{ start = 0.5, stop = 3.0 }"), "give exactly one of step and count");
-  expect_refused(with_condition(axis, "{ start = 0.5, stop = 3.0, step = 0.5, count = 6 }"), "give exactly one of step and count");
-  expect_refused(with_condition(axis, "{ start = 0.5, stop = 3.0, step = 0.0 }"), "expected step > 0 and stop >= start");
-  expect_refused(with_condition(axis, "{ start = 3.0, stop = 0.5, step = 0.5 }"), "expected step > 0 and stop >= start");
+  expect_refused(with_condition(axis, "{ start = 0.5, stop = 3.0, step = 0.5, count = 6 }"),
+                 "give exactly one of step and count");
+  expect_refused(with_condition(axis, "{ start = 0.5, stop = 3.0, step = 0.0 }"),
+                 "expected step > 0 and stop >= start");
+  expect_refused(with_condition(axis, "{ start = 3.0, stop = 0.5, step = 0.5 }"),
+                 "expected step > 0 and stop >= start");
   expect_refused(with_condition(axis, "{ start = 0.5, stop = 3.0, count = 0 }"), "expected count >= 2");
   expect_refused(with_condition(axis, "{ start = 0.5, stop = 3.0, count = 1 }"), "expected count >= 2");
   expect_refused(with_condition(axis, "{ start = 0.5, stop = 3.0, step = 0.5, by = 1 }"), "by: unknown key");
@@ -157,7 +181,8 @@ std::string option2_hull(const testing::TempDir& dir) {
   const std::string none = "roll_damping = \"none\"";
   text.replace(text.find(none), none.size(), "roll_damping = \"smp-option2\"");
   text += "\n[viscous_roll_damping]\n";
-  for (int fn = 0; fn < 2; ++fn) text += "[[viscous_roll_damping.totals_per_froude]]\nlinear_N_m_s = 1.0e6\nquadratic_N_m_s2 = 0.0\n";
+  for (int fn = 0; fn < 2; ++fn)
+    text += "[[viscous_roll_damping.totals_per_froude]]\nlinear_N_m_s = 1.0e6\nquadratic_N_m_s2 = 0.0\n";
   const std::string path = dir.file("series60-option2.toml");
   std::ofstream(path) << text;
   return path;
@@ -168,14 +193,17 @@ TEST(SweepConfigErrors, AnOption2HullAtAFroudeNumberNotInItsFileIsRefused) {
   const std::string hull = option2_hull(dir);
   Parts p;
   p.sweep = "hulls = [\"" + hull + "\"]\n";
-  p.conditions = "headings_deg = [180.0]\nfroude_numbers = [0.2, 0.25]\nwave_steepness = [50.0]\nwavelength_ratios = [1.0]\n";
+  p.conditions =
+      "headings_deg = [180.0]\nfroude_numbers = [0.2, 0.25]\nwave_steepness = [50.0]\nwavelength_ratios = "
+      "[1.0]\n";
   const std::string m = error_of(text_of(p));
   EXPECT_NE(m.find(hull + ": hull '"), std::string::npos) << m;
   EXPECT_NE(m.find("Option 2"), std::string::npos) << m;
   EXPECT_NE(m.find("Fn = 0.0, 0.2"), std::string::npos) << m;
   EXPECT_NE(m.find("Froude number 0.25 is not one of them"), std::string::npos) << m;
   EXPECT_EQ(m.find("Froude number 0.2 is"), std::string::npos) << m;  // 0.2 is the file's own
-  p.conditions = "headings_deg = [180.0]\nfroude_numbers = [0.2]\nwave_steepness = [50.0]\nwavelength_ratios = [1.0]\n";
+  p.conditions =
+      "headings_deg = [180.0]\nfroude_numbers = [0.2]\nwave_steepness = [50.0]\nwavelength_ratios = [1.0]\n";
   EXPECT_NO_THROW(read_sweep_config(write(dir, text_of(p))));
 }
 
@@ -185,7 +213,8 @@ TEST(SweepConfigErrors, SwitchingMotionsOffIsRefused) {
 
 TEST(SweepConfigErrors, LoadsWithoutSectionalMassAndPressuresWithoutSectionsAreRefused) {
   expect_refused(with_rest("[outputs]\nloads = true\n"), "outputs.loads needs sectional mass data");
-  expect_refused(with_rest("[outputs]\npressures = true\n"), "outputs.pressures needs the sections to evaluate");
+  expect_refused(with_rest("[outputs]\npressures = true\n"),
+                 "outputs.pressures needs the sections to evaluate");
   Parts barge = with_rest("[outputs]\nloads = true\npressures = true\n");
   barge.sweep = "hulls = [\"" + kBoxBarge + "\"]\n";
   testing::TempDir dir;
@@ -206,12 +235,14 @@ TEST(SweepConfigErrors, NumericsOutOfRangeAreRefused) {
       {"roll_max_iterations = 0", "numerics.roll_max_iterations: expected at least 1"},
       {"low_encounter_frequency = 0.0", "numerics.low_encounter_frequency: expected a threshold > 0"},
   };
-  for (const auto& c : cases) expect_refused(with_rest(std::string("[numerics]\n") + c.line + "\n"), c.fragment);
+  for (const auto& c : cases)
+    expect_refused(with_rest(std::string("[numerics]\n") + c.line + "\n"), c.fragment);
 }
 
 TEST(SweepConfigErrors, EveryProblemIsListedInOneError) {
   Parts p = with_rest("[numerics]\nfrequency_count = 3\nroll_max_iterations = 0\n");
-  p.conditions = "headings_deg = [180.0]\nfroude_numbers = [-0.2]\nwave_steepness = [50.0]\nwavelength_ratios = [1.0]\n";
+  p.conditions =
+      "headings_deg = [180.0]\nfroude_numbers = [-0.2]\nwave_steepness = [50.0]\nwavelength_ratios = [1.0]\n";
   const std::string m = error_of(text_of(p));
   EXPECT_NE(m.find("3 problems in "), std::string::npos) << m;
   EXPECT_NE(m.find("frequency_count"), std::string::npos) << m;

@@ -16,7 +16,8 @@ const std::string kHull = SEASWEEP_SOURCE_DIR "/configs/hulls/wigley-1.toml";
 // A valid config with `sweep_extra` added to [sweep] and `ratios` as the wavelength axis.
 std::string config_text(const std::string& sweep_extra, const std::string& ratios = "[0.5, 1.0]",
                         const std::string& headings = "[180.0]", const std::string& numerics = "") {
-  return "[sweep]\nhulls = [\"" + kHull + "\"]\n" + sweep_extra + "\n[conditions]\nheadings_deg = " + headings +
+  return "[sweep]\nhulls = [\"" + kHull + "\"]\n" + sweep_extra +
+         "\n[conditions]\nheadings_deg = " + headings +
          "\nfroude_numbers = [0.2]\nwave_steepness = [50.0]\nwavelength_ratios = " + ratios + "\n" +
          (numerics.empty() ? "" : "\n[numerics]\n" + numerics + "\n");
 }
@@ -34,7 +35,9 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
-bool says(const std::string& message, const std::string& part) { return message.find(part) != std::string::npos; }
+bool says(const std::string& message, const std::string& part) {
+  return message.find(part) != std::string::npos;
+}
 
 TEST(SweepConfigCheck, AcceptsTheValidBaseConfig) { EXPECT_EQ(error_of(config_text("")), ""); }
 
@@ -52,10 +55,12 @@ TEST(SweepConfigCheck, RefusesASweepNameThatIsNotAPlainFileName) {
 }
 
 TEST(SweepConfigCheck, RefusesARangeWhoseCountOrStepGivesTooManyValuesBeforeMakingThem) {
-  for (const char* range : {"{ start = 0.5, stop = 3.0, count = 1000000000000 }", "{ start = 0.5, stop = 3.0, step = 1e-9 }",
-                            "{ start = 0.5, stop = 3.0, step = 1e-300 }"}) {
+  for (const char* range :
+       {"{ start = 0.5, stop = 3.0, count = 1000000000000 }", "{ start = 0.5, stop = 3.0, step = 1e-9 }",
+        "{ start = 0.5, stop = 3.0, step = 1e-300 }"}) {
     const std::string e = error_of(config_text("", range));
-    EXPECT_TRUE(says(e, "conditions.wavelength_ratios.") && says(e, "at most 10000 values per axis")) << range << ": " << e;
+    EXPECT_TRUE(says(e, "conditions.wavelength_ratios.") && says(e, "at most 10000 values per axis"))
+        << range << ": " << e;
   }
   EXPECT_EQ(error_of(config_text("", "{ start = 0.5, stop = 3.0, count = 10000 }")), "");
 }
@@ -77,7 +82,8 @@ TEST(SweepConfigCheck, BoundsTheFrequencyCountAndPanels) {
 TEST(SweepConfigCheck, RefusesHeadingsOutsideZeroTo360) {
   for (const char* h : {"[-90.0]", "[360.0]", "[400.0]"}) {
     const std::string e = error_of(config_text("", "[1.0]", h));
-    EXPECT_TRUE(says(e, "conditions.headings_deg: found") && says(e, "expected headings in [0, 360)")) << h << ": " << e;
+    EXPECT_TRUE(says(e, "conditions.headings_deg: found") && says(e, "expected headings in [0, 360)"))
+        << h << ": " << e;
   }
   EXPECT_EQ(error_of(config_text("", "[1.0]", "[0.0, 270.0, 359.5]")), "");
 }

@@ -80,7 +80,8 @@ TEST(SweepUnits, MetresPerSecondAndFrequenciesConvertToo) {
   const SweepConfig c = read_sweep_config(
       config_with(dir, kSeries60, "speeds_m_s = [5.0]\nwave_frequencies_rad_s = [0.5, 1.0]\n"));
   EXPECT_NEAR(c.matrix.froude_numbers[0], 5.0 / std::sqrt(kGravity * kSeries60Lpp), kRoundOff);
-  EXPECT_NEAR(c.matrix.wavelength_ratios[0], 2.0 * std::numbers::pi * kGravity / 0.25 / kSeries60Lpp, kRoundOff * 2.0);
+  EXPECT_NEAR(c.matrix.wavelength_ratios[0], 2.0 * std::numbers::pi * kGravity / 0.25 / kSeries60Lpp,
+              kRoundOff * 2.0);
   EXPECT_NEAR(c.matrix.wavelength_ratios[1], 2.0 * std::numbers::pi * kGravity / kSeries60Lpp, kRoundOff);
 }
 

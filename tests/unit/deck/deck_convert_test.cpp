@@ -17,12 +17,15 @@ namespace {
 // the integrated hydrostatics then agree to well within 1e-6.
 constexpr double kCardPrecision = 1e-6;
 
-void expect_same_hydrostatics(const engine::ShipModel& a, const engine::ShipModel& b, const std::string& what) {
-  const engine::Hydrostatics ha = engine::compute_hydrostatics(a.hull, a.mass), hb = engine::compute_hydrostatics(b.hull, b.mass);
-  for (const auto& [x, y, name] : {std::tuple{ha.volume, hb.volume, "volume"}, std::tuple{ha.kb, hb.kb, "KB"},
-                                   std::tuple{ha.bm_t, hb.bm_t, "BM_T"}, std::tuple{ha.bm_l, hb.bm_l, "BM_L"},
-                                   std::tuple{ha.mass, hb.mass, "mass"}, std::tuple{ha.c55, hb.c55, "C55"},
-                                   std::tuple{ha.c44, hb.c44, "C44"}, std::tuple{ha.origin_from_fp, hb.origin_from_fp, "origin"}}) {
+void expect_same_hydrostatics(const engine::ShipModel& a, const engine::ShipModel& b,
+                              const std::string& what) {
+  const engine::Hydrostatics ha = engine::compute_hydrostatics(a.hull, a.mass),
+                             hb = engine::compute_hydrostatics(b.hull, b.mass);
+  for (const auto& [x, y, name] :
+       {std::tuple{ha.volume, hb.volume, "volume"}, std::tuple{ha.kb, hb.kb, "KB"},
+        std::tuple{ha.bm_t, hb.bm_t, "BM_T"}, std::tuple{ha.bm_l, hb.bm_l, "BM_L"},
+        std::tuple{ha.mass, hb.mass, "mass"}, std::tuple{ha.c55, hb.c55, "C55"},
+        std::tuple{ha.c44, hb.c44, "C44"}, std::tuple{ha.origin_from_fp, hb.origin_from_fp, "origin"}}) {
     EXPECT_NEAR(x, y, kCardPrecision * std::abs(y)) << what << ": " << name;
   }
   EXPECT_EQ(a.conditions.headings_deg, b.conditions.headings_deg) << what;
@@ -67,7 +70,9 @@ TEST(DeckConversion, StationsOutOfOrderAreReportedAtTheirCard) {
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("bad.dck:" + std::to_string(bad.ships[0].lines.first[6]) + ": Data Card Set 6"), std::string::npos) << m;
+    EXPECT_NE(m.find("bad.dck:" + std::to_string(bad.ships[0].lines.first[6]) + ": Data Card Set 6"),
+              std::string::npos)
+        << m;
     EXPECT_NE(m.find("strictly increasing"), std::string::npos) << m;
   }
 }
@@ -91,7 +96,8 @@ std::string conversion_error(const Ship& ship, const std::string& name) {
 TEST(DeckConversion, RefusesAHullNameWithControlCharacters) {
   const Deck deck = box_barge_deck();
   EXPECT_EQ(conversion_error(deck.ships[0], "box"), "");
-  for (const std::string& name : std::vector<std::string>{"a\tb", "a\nb", "a\rb", "a\x1b[0m", std::string("a\0b", 3)}) {
+  for (const std::string& name :
+       std::vector<std::string>{"a\tb", "a\nb", "a\rb", "a\x1b[0m", std::string("a\0b", 3)}) {
     const std::string e = conversion_error(deck.ships[0], name);
     EXPECT_NE(e.find("hull name"), std::string::npos) << e;
     EXPECT_NE(e.find("without control characters"), std::string::npos) << e;

@@ -161,9 +161,10 @@ TEST(DeckErrors, IxastMustNameASectionWhenEndTermsAreOn) {
 
 TEST(DeckErrors, IxastBeforeTheLastSectionWithEndTermsIsRefusedBecauseItCountsTheSternTwice) {
   // The first ship has NST = 5 and IEND = 1 (line 27): IXAST must be NST-2 = 3.
-  EXPECT_EQ(message_of(with_line(19, "     2")),
-            "bad.dck:19: Data Card Set 15, field IXAST (columns 1-6): found '     2'; expected IXAST = NST-2 = 3 "
-            "(the last section) because IEND = 1 on line 27; another section would count the stern twice");
+  EXPECT_EQ(
+      message_of(with_line(19, "     2")),
+      "bad.dck:19: Data Card Set 15, field IXAST (columns 1-6): found '     2'; expected IXAST = NST-2 = 3 "
+      "(the last section) because IEND = 1 on line 27; another section would count the stern twice");
   // Without end terms (IEND = 2) IXAST is not used and any value is kept as punched.
   std::vector<std::string> lines = good_lines();
   lines[18] = "     2";
@@ -176,7 +177,8 @@ TEST(DeckErrors, ASetThirtyThreeOnAMotionsOnlyShipIsNotReadAsDampingPercentages)
   // and the reader expects the next Data Card Set 2 card there.
   std::vector<std::string> lines = good_lines();
   lines.insert(lines.begin() + 59, "      40.0      45.0");
-  EXPECT_NE(message_of(join(lines)).find("bad.dck:60: Data Card Set 2, field (columns not read)"), std::string::npos);
+  EXPECT_NE(message_of(join(lines)).find("bad.dck:60: Data Card Set 2, field (columns not read)"),
+            std::string::npos);
 }
 
 TEST(DeckErrors, AnUnreadableFileIsAnError) { EXPECT_THROW(read_deck("/nonexistent/deck.dck"), InputError); }

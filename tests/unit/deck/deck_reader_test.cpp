@@ -180,12 +180,13 @@ std::string first_ship_with_damping_read_in(int ml) {
   std::string text;
   for (int i = 1; i <= 26; ++i) text += lines[static_cast<std::size_t>(i - 1)] + "\n";
   text += "     " + std::to_string(ml) + "     1     1     1     2     1\n";  // Set 23
-  text += lines[27] + "\n" + lines[34] + "\n" + lines[35] + "\n";           // Sets 24, 29, 30
-  text += "      0.05      0.01      0.06      0.02\n";                         // Set 32, NOB = 2
+  text += lines[27] + "\n" + lines[34] + "\n" + lines[35] + "\n";             // Sets 24, 29, 30
+  text += "      0.05      0.01      0.06      0.02\n";                       // Set 32, NOB = 2
   if (ml == 2) {
-    text += "      30.0      20.0      30.0      20.0\n"                        // Set 33, three sections
-            "      40.0      50.0      40.0      50.0\n"
-            "      30.0      30.0      30.0      30.0\n";
+    text +=
+        "      30.0      20.0      30.0      20.0\n"  // Set 33, three sections
+        "      40.0      50.0      40.0      50.0\n"
+        "      30.0      30.0      30.0      30.0\n";
   }
   return text + "     STOP\n";
 }

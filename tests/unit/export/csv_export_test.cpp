@@ -88,7 +88,8 @@ TEST(CsvExport, LeavesOutAConditionWhoseRollIterationDidNotConverge) {
   const Csv csv = parse(out.str());
   for (std::size_t r = 0; r < csv.rows.size(); ++r) {
     EXPECT_NE(csv.at(r, "status"), "roll_not_converged");
-    EXPECT_FALSE(csv.at(r, "heading_deg") == "90" && csv.at(r, "froude_number") == "0" && csv.at(r, "wave_steepness") == "50")
+    EXPECT_FALSE(csv.at(r, "heading_deg") == "90" && csv.at(r, "froude_number") == "0" &&
+                 csv.at(r, "wave_steepness") == "50")
         << "row " << r;
   }
 }
@@ -107,7 +108,8 @@ TEST_F(CsvExportTest, GivesTheStoredDoubleBackExactlyWithItsPhaseLag) {
   EXPECT_EQ(std::strtod(csv.at(row, "wavelength_ratio").c_str(), nullptr), 1.0);
   EXPECT_EQ(std::strtod(csv.at(row, "amplitude").c_str(), nullptr), std::abs(x));
   // Phase lag = -arg X: a positive imaginary part leads, a negative lag.
-  EXPECT_NEAR(std::strtod(csv.at(row, "phase_lag_deg").c_str(), nullptr), -std::arg(x) * 180.0 / std::numbers::pi, 1e-12);
+  EXPECT_NEAR(std::strtod(csv.at(row, "phase_lag_deg").c_str(), nullptr),
+              -std::arg(x) * 180.0 / std::numbers::pi, 1e-12);
   EXPECT_EQ(csv.at(row, "unit"), "1 (per k zeta_a)");
   EXPECT_EQ(csv.at(row, "status"), "ok");
 }
@@ -199,7 +201,8 @@ TEST(CsvExport, ListsEachStoredPointForItsRolesByName) {
   const std::string path = dir.file("points.h5");
   {
     StoreWriter w = StoreWriter::create(path, spec);
-    for (std::size_t id = 0; id < spec.grid().size(); ++id) w.write(spec.grid().index(id).hull, testing::synthetic_result(spec, id));
+    for (std::size_t id = 0; id < spec.grid().size(); ++id)
+      w.write(spec.grid().index(id).hull, testing::synthetic_result(spec, id));
     w.close();
   }
   const StoreReader reader(path);

@@ -83,7 +83,8 @@ inline engine::ConditionResult export_test_result(const io::StoreSpec& spec, std
     const double omega = std::sqrt(kTestGravity * k);
     r.wave_frequency.push_back(omega);
     r.wavenumber.push_back(k);
-    r.encounter_frequency.push_back(omega - k * speed * std::cos(r.condition.heading_deg * std::numbers::pi / 180.0));
+    r.encounter_frequency.push_back(omega -
+                                    k * speed * std::cos(r.condition.heading_deg * std::numbers::pi / 180.0));
     r.low_encounter_frequency.push_back(0);
     for (int j = 0; j < 6; ++j)
       r.motion.push_back(r.status == engine::ConditionStatus::ok ? test_motion(id, w, j) : nan);
@@ -108,7 +109,8 @@ inline engine::ConditionResult export_test_result(const io::StoreSpec& spec, std
 // Writes the store (every condition but kPendingCondition) and returns its path; with
 // `roll_not_converged`, kRollNotConvergedCondition has that status.
 inline std::string write_export_test_store(const TempDir& dir, const io::StoreSpec& spec,
-                                           const std::string& name = "export.h5", bool roll_not_converged = false) {
+                                           const std::string& name = "export.h5",
+                                           bool roll_not_converged = false) {
   const std::string path = dir.file(name);
   io::StoreWriter w = io::StoreWriter::create(path, spec, true);
   for (std::size_t id = 0; id < spec.grid().size(); ++id) {

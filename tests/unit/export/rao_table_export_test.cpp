@@ -73,7 +73,8 @@ TEST_F(RaoTableTest, WritesAFilePerFroudeNumberAndSteepnessWithATablePerHeading)
 
 TEST(RaoTable, LeavesOutAConditionWhoseRollIterationDidNotConvergeAndSaysSo) {
   testing::TempDir dir;
-  const std::string path = testing::write_export_test_store(dir, testing::export_test_spec(), "roll.h5", true);
+  const std::string path =
+      testing::write_export_test_store(dir, testing::export_test_spec(), "roll.h5", true);
   const StoreReader reader(path);
   std::vector<std::string> notes;
   const std::vector<RaoTableFile> files = make_rao_tables(reader, path, {}, notes);
@@ -81,7 +82,8 @@ TEST(RaoTable, LeavesOutAConditionWhoseRollIterationDidNotConvergeAndSaysSo) {
   EXPECT_EQ(files[0].tables, 1u);  // heading 180 only
   EXPECT_EQ(tables_of(files[0].text).at(0).direction, 180.0);
   bool named = false;
-  for (const std::string& n : notes) named |= n.find("heading 90") != std::string::npos && n.find("roll_not_converged") != std::string::npos;
+  for (const std::string& n : notes)
+    named |= n.find("heading 90") != std::string::npos && n.find("roll_not_converged") != std::string::npos;
   EXPECT_TRUE(named);
 }
 
@@ -106,7 +108,8 @@ TEST_F(RaoTableTest, GivesRotationsInDegreesPerMetreInForwardPortAxesWithPhaseLa
 TEST(RaoTable, NamesFilesApartForFroudeNumbersThatPrintAlikeInShortForm) {
   testing::TempDir dir;
   // "%g" prints both as 0.1; the file names use the shortest exact form.
-  const std::string path = testing::write_export_test_store(dir, testing::export_test_spec(true, {0.1, 0.1000001}));
+  const std::string path =
+      testing::write_export_test_store(dir, testing::export_test_spec(true, {0.1, 0.1000001}));
   std::vector<std::string> notes;
   const std::vector<RaoTableFile> files = make_rao_tables(StoreReader(path), path, {}, notes);
   ASSERT_EQ(files.size(), 4u);

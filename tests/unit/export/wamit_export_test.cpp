@@ -59,8 +59,9 @@ TEST_F(WamitExportTest, NormalisesAddedMassAndDampingWithUlenOne) {
   ASSERT_EQ(rows.size(), 3u * 36u);
   for (const auto& r : rows) {
     ASSERT_EQ(r.size(), 5u);
-    const std::size_t w =
-        r[0] > 2.0 * std::numbers::pi / omega_of(1) * 1.0001 ? 2 : (r[0] < 2.0 * std::numbers::pi / omega_of(1) * 0.9999 ? 0 : 1);
+    const std::size_t w = r[0] > 2.0 * std::numbers::pi / omega_of(1) * 1.0001
+                              ? 2
+                              : (r[0] < 2.0 * std::numbers::pi / omega_of(1) * 0.9999 ? 0 : 1);
     const int i = static_cast<int>(r[1]) - 1, j = static_cast<int>(r[2]) - 1;
     const double sign = kSign[i] * kSign[j];
     EXPECT_NEAR(r[0], 2.0 * std::numbers::pi / omega_of(w), 1e-7 * r[0]);
@@ -100,8 +101,9 @@ TEST_F(WamitExportTest, WritesExcitationOverRhoGWithThePhaseAsALead) {
   for (const auto& r : rows) {
     ASSERT_EQ(r.size(), 7u);
     const std::size_t heading = r[1] == 180.0 ? 0 : 1;
-    const std::size_t w =
-        r[0] > 2.0 * std::numbers::pi / omega_of(1) * 1.0001 ? 2 : (r[0] < 2.0 * std::numbers::pi / omega_of(1) * 0.9999 ? 0 : 1);
+    const std::size_t w = r[0] > 2.0 * std::numbers::pi / omega_of(1) * 1.0001
+                              ? 2
+                              : (r[0] < 2.0 * std::numbers::pi / omega_of(1) * 0.9999 ? 0 : 1);
     const int i = static_cast<int>(r[2]) - 1;
     const std::complex<double> x =
         kSign[i] * testing::test_excitation(heading, w, i) / (kTestDensity * kTestGravity);
@@ -119,8 +121,9 @@ TEST_F(WamitExportTest, WritesRotationalRaosPerUnitAmplitudeInWamitAxes) {
   const double ratios[] = {0.5, 1.0, 2.0};
   for (const auto& r : rows) {
     const std::size_t heading = r[1] == 180.0 ? 0 : 1;
-    const std::size_t w =
-        r[0] > 2.0 * std::numbers::pi / omega_of(1) * 1.0001 ? 2 : (r[0] < 2.0 * std::numbers::pi / omega_of(1) * 0.9999 ? 0 : 1);
+    const std::size_t w = r[0] > 2.0 * std::numbers::pi / omega_of(1) * 1.0001
+                              ? 2
+                              : (r[0] < 2.0 * std::numbers::pi / omega_of(1) * 0.9999 ? 0 : 1);
     const int i = static_cast<int>(r[2]) - 1;
     const std::size_t id = (heading * 2 + 0) * 2 + 0;  // Fn 0, steepness 50
     const double k = 2.0 * std::numbers::pi / (ratios[w] * testing::kTestLpp);
@@ -151,7 +154,8 @@ TEST_F(WamitExportTest, LeavesOutAPendingHeadingAndSaysSo) {
 
 TEST(WamitExport, LeavesOutAHeadingWhoseRollIterationDidNotConvergeAndSaysSo) {
   testing::TempDir dir;
-  const std::string path = testing::write_export_test_store(dir, testing::export_test_spec(), "roll.h5", true);
+  const std::string path =
+      testing::write_export_test_store(dir, testing::export_test_spec(), "roll.h5", true);
   const StoreReader reader(path);
   std::vector<std::string> notes;
   const std::vector<WamitFileSet> sets = make_wamit_files(reader, path, {"", 50.0}, notes);

@@ -13,7 +13,8 @@ HalfContour box(double b, double t) { return {{b, 0.0}, {b, -t}, {0.0, -t}}; }
 
 std::vector<Station> stations_at(const std::vector<double>& x) {
   std::vector<Station> s;
-  for (std::size_t i = 0; i < x.size(); ++i) s.push_back({x[i], (i == 0 || i + 1 == x.size()) ? HalfContour{} : box(1.0, 1.0)});
+  for (std::size_t i = 0; i < x.size(); ++i)
+    s.push_back({x[i], (i == 0 || i + 1 == x.size()) ? HalfContour{} : box(1.0, 1.0)});
   return s;
 }
 

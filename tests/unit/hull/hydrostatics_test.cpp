@@ -71,7 +71,9 @@ TEST(Hydrostatics, WarnsWhenMassAndLcgDisagreeWithTheBuoyancy) {
 
 ShipModel box_barge() { return io::read_hull_toml(SEASWEEP_SOURCE_DIR "/configs/hulls/box-barge.toml"); }
 
-Hull with_beam(const Hull& h, double beam) { return Hull(h.name(), h.lpp(), beam, h.stations(), h.water_density(), h.gravity()); }
+Hull with_beam(const Hull& h, double beam) {
+  return Hull(h.name(), h.lpp(), beam, h.stations(), h.water_density(), h.gravity());
+}
 
 bool any_says(const std::vector<std::string>& lines, const std::string& part) {
   for (const std::string& l : lines) {
@@ -82,9 +84,12 @@ bool any_says(const std::vector<std::string>& lines, const std::string& part) {
 
 TEST(Hydrostatics, WarnsWhenTheBeamDiffersFromTheOffsetsAndRefusesAContradiction) {
   const ShipModel m = box_barge();  // offsets 20 m wide
-  EXPECT_FALSE(any_says(compute_hydrostatics(with_beam(m.hull, 20.0 * (1.0 + 0.5 * kBeamMismatchWarning)), m.mass).warnings, "BEAM"));
+  EXPECT_FALSE(any_says(
+      compute_hydrostatics(with_beam(m.hull, 20.0 * (1.0 + 0.5 * kBeamMismatchWarning)), m.mass).warnings,
+      "BEAM"));
   const Hydrostatics h = compute_hydrostatics(with_beam(m.hull, 22.0), m.mass);  // 10 %
-  EXPECT_TRUE(any_says(h.warnings, "BEAM 22 m differs from the largest breadth of the offsets 20 m by 10 %")) << h.warnings.size();
+  EXPECT_TRUE(any_says(h.warnings, "BEAM 22 m differs from the largest breadth of the offsets 20 m by 10 %"))
+      << h.warnings.size();
   EXPECT_THROW(compute_hydrostatics(with_beam(m.hull, 30.0), m.mass), ModelError);  // 50 %
   EXPECT_THROW(compute_hydrostatics(with_beam(m.hull, 10.0), m.mass), ModelError);  // -50 %
 }
@@ -98,7 +103,8 @@ TEST(Hydrostatics, WarnsForANegativeMetacentricHeightAndRefusesOneBeyondTenBeams
   EXPECT_TRUE(any_says(h.warnings, "is negative: the ship is statically unstable in roll"));
   for (SectionMass& s : sections) s.z = 1e6;  // GM = -1e6 m
   EXPECT_THROW(compute_hydrostatics(m.hull, m.mass), ModelError);
-  for (SectionMass& s : sections) s.z = 4.17 + kMaxMetacentricHeightToBeam * 20.0 - 1.0;  // GM = -199 m, within 10 beams
+  for (SectionMass& s : sections)
+    s.z = 4.17 + kMaxMetacentricHeightToBeam * 20.0 - 1.0;  // GM = -199 m, within 10 beams
   EXPECT_NO_THROW(compute_hydrostatics(m.hull, m.mass));
 }
 

@@ -48,19 +48,26 @@ void expect_rejected(const HalfContour& c, SectionKind kind, const std::string& 
   }
 }
 
-TEST(ValidateContour, RejectsNegativeY) { expect_rejected({{1.0, 0.0}, {-0.1, -1.0}, {0.0, -2.0}}, SectionKind::surface_piercing, "y < 0"); }
-TEST(ValidateContour, RejectsPointsAboveTheWaterline) { expect_rejected({{1.0, 0.0}, {1.0, 0.2}, {0.0, -2.0}}, SectionKind::surface_piercing, "z > 0"); }
+TEST(ValidateContour, RejectsNegativeY) {
+  expect_rejected({{1.0, 0.0}, {-0.1, -1.0}, {0.0, -2.0}}, SectionKind::surface_piercing, "y < 0");
+}
+TEST(ValidateContour, RejectsPointsAboveTheWaterline) {
+  expect_rejected({{1.0, 0.0}, {1.0, 0.2}, {0.0, -2.0}}, SectionKind::surface_piercing, "z > 0");
+}
 TEST(ValidateContour, RejectsAContourThatDoesNotEndOnTheCentreplane) {
   expect_rejected({{1.0, 0.0}, {1.0, -1.0}, {0.5, -2.0}}, SectionKind::surface_piercing, "centreplane");
 }
 TEST(ValidateContour, RejectsYNotSingleValuedInZ) {
-  expect_rejected({{1.0, 0.0}, {1.0, -1.0}, {1.2, -0.5}, {0.0, -2.0}}, SectionKind::surface_piercing, "single-valued");
+  expect_rejected({{1.0, 0.0}, {1.0, -1.0}, {1.2, -0.5}, {0.0, -2.0}}, SectionKind::surface_piercing,
+                  "single-valued");
 }
 TEST(ValidateContour, RejectsRepeatedPoints) {
-  expect_rejected({{1.0, 0.0}, {1.0, -1.0}, {1.0, -1.0}, {0.0, -2.0}}, SectionKind::surface_piercing, "zero-length");
+  expect_rejected({{1.0, 0.0}, {1.0, -1.0}, {1.0, -1.0}, {0.0, -2.0}}, SectionKind::surface_piercing,
+                  "zero-length");
 }
 TEST(ValidateContour, RejectsASelfIntersectingSubmergedContour) {
-  expect_rejected({{0.0, -1.0}, {1.0, -3.0}, {1.0, -1.0}, {0.0, -3.0}}, SectionKind::submerged, "crosses itself");
+  expect_rejected({{0.0, -1.0}, {1.0, -3.0}, {1.0, -1.0}, {0.0, -3.0}}, SectionKind::submerged,
+                  "crosses itself");
 }
 TEST(ValidateContour, RejectsASubmergedContourRunningUpwards) {
   expect_rejected({{0.0, -3.0}, {1.0, -2.0}, {0.0, -1.0}}, SectionKind::submerged, "below the first point");

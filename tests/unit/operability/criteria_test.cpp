@@ -32,7 +32,8 @@ TEST(Criteria, TheSampleFilesLoad) {
 
 TEST(Criteria, PointsInHullMultiplesResolveToMetres) {
   const Criteria c = parse_criteria(
-      "schema = \"seasweep-criteria-1\"\nname = \"x\"\n[[points]]\nname = \"p\"\nx_from_fp_lpp = 0.1\ny_m = 2.0\n"
+      "schema = \"seasweep-criteria-1\"\nname = \"x\"\n[[points]]\nname = \"p\"\nx_from_fp_lpp = 0.1\ny_m = "
+      "2.0\n"
       "z_draft = -1.0\n[[criteria]]\nquantity = \"slamming_probability\"\npoint = \"p\"\nlimit = 0.03\n",
       "c.toml");
   const CriteriaPoint p = c.points[0].resolved(100.0, 20.0, 6.0);
@@ -44,7 +45,8 @@ TEST(Criteria, PointsInHullMultiplesResolveToMetres) {
 }
 
 TEST(Criteria, AnUnknownQuantityNamesTheFileLineKeyAndTheChoices) {
-  const std::string e = error_of("schema = \"seasweep-criteria-1\"\nname = \"x\"\n[[criteria]]\nquantity = \"heave\"\nlimit = 1.0\n");
+  const std::string e = error_of(
+      "schema = \"seasweep-criteria-1\"\nname = \"x\"\n[[criteria]]\nquantity = \"heave\"\nlimit = 1.0\n");
   EXPECT_NE(e.find("c.toml:4"), std::string::npos) << e;
   EXPECT_NE(e.find("criteria[0].quantity"), std::string::npos) << e;
   EXPECT_NE(e.find("rms_roll_deg"), std::string::npos) << e;
@@ -52,7 +54,8 @@ TEST(Criteria, AnUnknownQuantityNamesTheFileLineKeyAndTheChoices) {
 
 TEST(Criteria, AMissingPointAndABadLimitAreReportedTogether) {
   const std::string e = error_of(
-      "schema = \"seasweep-criteria-1\"\nname = \"x\"\n[[criteria]]\nquantity = \"rms_vertical_acceleration_g\"\n"
+      "schema = \"seasweep-criteria-1\"\nname = \"x\"\n[[criteria]]\nquantity = "
+      "\"rms_vertical_acceleration_g\"\n"
       "point = \"bridge\"\nlimit = -1.0\n");
   EXPECT_NE(e.find("2 problems"), std::string::npos) << e;
   EXPECT_NE(e.find("\"bridge\" is not one of the file's [[points]]"), std::string::npos) << e;
@@ -61,7 +64,8 @@ TEST(Criteria, AMissingPointAndABadLimitAreReportedTogether) {
 
 TEST(Criteria, APointNeedsEachCoordinateOnce) {
   const std::string e = error_of(
-      "schema = \"seasweep-criteria-1\"\nname = \"x\"\n[[points]]\nname = \"p\"\nx_from_fp_m = 1.0\nx_from_fp_lpp = 0.1\n"
+      "schema = \"seasweep-criteria-1\"\nname = \"x\"\n[[points]]\nname = \"p\"\nx_from_fp_m = "
+      "1.0\nx_from_fp_lpp = 0.1\n"
       "z_m = 1.0\n[[criteria]]\nquantity = \"rms_roll_deg\"\nlimit = 6.0\n");
   EXPECT_NE(e.find("give either x_from_fp_m or x_from_fp_lpp"), std::string::npos) << e;
   EXPECT_NE(e.find("points[0].y_m: missing"), std::string::npos) << e;
@@ -70,18 +74,22 @@ TEST(Criteria, APointNeedsEachCoordinateOnce) {
 TEST(Criteria, AStoredPointIsKeptForTheStoreAndExcludesAFilePoint) {
   // stored_point names a point of the store's [[points]]: evaluate_operability checks it per hull
   // (tests/integration/store/point_outputs_store_test.cpp).
-  const std::string head = "schema = \"seasweep-criteria-1\"\nname = \"x\"\n[[criteria]]\nquantity = \"slamming_probability\"\n";
+  const std::string head =
+      "schema = \"seasweep-criteria-1\"\nname = \"x\"\n[[criteria]]\nquantity = \"slamming_probability\"\n";
   const Criteria c = parse_criteria(head + "stored_point = \"bow keel\"\nlimit = 0.03\n", "c.toml");
   EXPECT_TRUE(c.criteria.at(0).stored);
   EXPECT_EQ(c.criteria.at(0).point, "bow keel");
   const std::string both = error_of(head + "stored_point = \"bow keel\"\npoint = \"bow\"\nlimit = 0.03\n");
-  EXPECT_NE(both.find("c.toml:5:16: criteria[0].stored_point: give either point (the file's [[points]]) or stored_point"),
-            std::string::npos)
+  EXPECT_NE(
+      both.find(
+          "c.toml:5:16: criteria[0].stored_point: give either point (the file's [[points]]) or stored_point"),
+      std::string::npos)
       << both;
   const std::string empty = error_of(head + "stored_point = \"\"\nlimit = 0.03\n");
   EXPECT_NE(empty.find("criteria[0].stored_point: is empty"), std::string::npos) << empty;
-  const std::string roll = error_of("schema = \"seasweep-criteria-1\"\nname = \"x\"\n[[criteria]]\nquantity = \"rms_roll_deg\"\n"
-                                    "stored_point = \"bridge\"\nlimit = 6.0\n");
+  const std::string roll = error_of(
+      "schema = \"seasweep-criteria-1\"\nname = \"x\"\n[[criteria]]\nquantity = \"rms_roll_deg\"\n"
+      "stored_point = \"bridge\"\nlimit = 6.0\n");
   EXPECT_NE(roll.find("criteria[0].stored_point: rms_roll_deg takes no point"), std::string::npos) << roll;
 }
 

@@ -127,8 +127,9 @@ TEST(ExpE1, FollowsTheAsymptoticSeriesFarOnTheNegativeAxis) {
   // |w| = 60 near the negative axis uses the asymptotic series: compare with the long-double series
   // evaluated in the wedge where it is still exact to about 1e-12 (cancellation e^{|w|+Re w} ~ e^2).
   // Just past |w| = 40, off the axis, the branch term i pi e^w matters at the 1e-14 level.
-  for (const std::complex<double> w : {std::complex<double>(-60.0, 5.0), std::polar(40.5, std::numbers::pi - 0.45),
-                                       std::polar(40.5, -(std::numbers::pi - 0.45)), std::polar(44.0, std::numbers::pi - 0.4)}) {
+  for (const std::complex<double> w :
+       {std::complex<double>(-60.0, 5.0), std::polar(40.5, std::numbers::pi - 0.45),
+        std::polar(40.5, -(std::numbers::pi - 0.45)), std::polar(44.0, std::numbers::pi - 0.4)}) {
     const cld exact = reference_series(cld(w.real(), w.imag()));
     const std::complex<double> expected(static_cast<double>(exact.real()), static_cast<double>(exact.imag()));
     EXPECT_LT(std::abs(exp_e1(w) - expected) / std::abs(expected), kRelativeTolerance) << "w = " << w;
@@ -163,16 +164,16 @@ TEST(ExpE1Fast, AgreesWithTheSeriesAndContinuedFractionOnDenseGridsOfTheSecondQu
 TEST(ExpE1Fast, AgreesOnTheAxesTheCutAndTheBandBoundaries) {
   double worst = 0.0;
   for (double r = 1e-7; r < 1000.0; r *= 1.037) {
-    for (const std::complex<double> w :
-         {std::complex<double>(-r, 0.0), std::complex<double>(0.0, r), std::complex<double>(-r, r),
-          std::complex<double>(-r, 1e-9 * r)}) {
+    for (const std::complex<double> w : {std::complex<double>(-r, 0.0), std::complex<double>(0.0, r),
+                                         std::complex<double>(-r, r), std::complex<double>(-r, 1e-9 * r)}) {
       worst = std::max(worst, fast_error(w));
     }
   }
   for (int k = 0; k <= 10; ++k) {  // both sides of every band edge 0.5 * 2^k
     const double edge = 0.5 * std::ldexp(1.0, k);
     for (const double m : {std::nextafter(edge, 0.0), edge}) {
-      for (const std::complex<double> w : {std::complex<double>(-m, 0.3 * m), std::complex<double>(-0.7 * m, m)})
+      for (const std::complex<double> w :
+           {std::complex<double>(-m, 0.3 * m), std::complex<double>(-0.7 * m, m)})
         worst = std::max(worst, fast_error(w));
     }
   }
@@ -186,12 +187,14 @@ TEST(ExpE1Fast, GivesTheRegularPartWhoseDifferencesKeepTheirAccuracyNearTheOrigi
   constexpr double kGamma = 0.5772156649015328606065;
   // Below |w| = 1e-4 the long-double reference itself loses the digits (f ~ ln(1/|w|) cancels to g ~ w ln w).
   for (double r : {1e-4, 1e-3, 0.05, 0.3, 0.49}) {
-    for (const std::complex<double> w : {std::complex<double>(-r, 0.0), std::complex<double>(-0.6 * r, 0.8 * r),
-                                         std::complex<double>(0.0, r)}) {
+    for (const std::complex<double> w :
+         {std::complex<double>(-r, 0.0), std::complex<double>(-0.6 * r, 0.8 * r),
+          std::complex<double>(0.0, r)}) {
       const cld wl(w.real(), w.imag());
       const cld exact = reference_series(wl) + std::log(wl) + static_cast<long double>(kGamma);
       const ExpE1Parts parts = exp_e1_parts(w, std::log(w));
-      const std::complex<double> expected(static_cast<double>(exact.real()), static_cast<double>(exact.imag()));
+      const std::complex<double> expected(static_cast<double>(exact.real()),
+                                          static_cast<double>(exact.imag()));
       EXPECT_LT(std::abs(parts.g - expected) / std::abs(expected), kRelativeTolerance) << "w = " << w;
       EXPECT_LT(std::abs(parts.f - exp_e1(w)) / std::abs(exp_e1(w)), kRelativeTolerance) << "w = " << w;
     }

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <vector>
 #include <complex>
 #include <numbers>
+#include <vector>
 
 namespace seasweep::engine {
 namespace {
@@ -95,7 +95,8 @@ TEST(LogSegmentIntegral, MatchesQuadratureOffThePanelIncludingTheGradient) {
 }
 
 TEST(LogSegmentIntegral, JumpsByPiAcrossThePanelOnTheNormalSide) {
-  // docs/theory/frank-close-fit.md §4: the normal component tends to +pi from the normal side, -pi from the other.
+  // docs/theory/frank-close-fit.md §4: the normal component tends to +pi from the normal side, -pi from the
+  // other.
   const Panel panel = make_panel({0.0, -1.0}, {1.0, -1.0}, {0.0, -1.0});
   const double eps = 1e-12;
   EXPECT_NEAR(panel.normal.z * log_segment_integral(panel, {0.5, -1.0 - eps}).dz, std::numbers::pi, 1e-9);
@@ -179,9 +180,12 @@ TEST(ExactPanelIntegral, MatchesBruteForceQuadratureOfTheWaveTermIncludingCrossi
       const SourceIntegral exact = exact_panel_integral(panel, p, k, self);
       const SourceIntegral brute = brute_force_exact(panel, p, k, self);
       const double scale = std::abs(brute.value) + std::abs(brute.dy) + std::abs(brute.dz);
-      EXPECT_LT(std::abs(exact.value - brute.value), kClosedFormTolerance * scale) << "K = " << k << " p = " << p.y << ", " << p.z;
-      EXPECT_LT(std::abs(exact.dy - brute.dy), kClosedFormTolerance * scale) << "K = " << k << " p = " << p.y << ", " << p.z;
-      EXPECT_LT(std::abs(exact.dz - brute.dz), kClosedFormTolerance * scale) << "K = " << k << " p = " << p.y << ", " << p.z;
+      EXPECT_LT(std::abs(exact.value - brute.value), kClosedFormTolerance * scale)
+          << "K = " << k << " p = " << p.y << ", " << p.z;
+      EXPECT_LT(std::abs(exact.dy - brute.dy), kClosedFormTolerance * scale)
+          << "K = " << k << " p = " << p.y << ", " << p.z;
+      EXPECT_LT(std::abs(exact.dz - brute.dz), kClosedFormTolerance * scale)
+          << "K = " << k << " p = " << p.y << ", " << p.z;
       EXPECT_LT(std::abs(exact_panel_potential(panel, p, k) - exact.value), 1e-14 * scale);
     }
   }

@@ -83,14 +83,15 @@ TEST(SectionTable, ExtrapolatesBelowTheGridWithTheLowFrequencyFormsAndHoldsAbove
   const SectionCoefficients& c1 = table.cell(0, 1).solution.coefficients;
   const SectionState half = table.at(0, 0.5);
   constexpr double kRoundOff = 1e-12;  // the forms are evaluated in closed form
-  EXPECT_NEAR(half.coefficients.b33, 0.5 * c0.b33, kRoundOff * c0.b33);              // b33 ~ omega
+  EXPECT_NEAR(half.coefficients.b33, 0.5 * c0.b33, kRoundOff * c0.b33);               // b33 ~ omega
   EXPECT_NEAR(half.coefficients.b22, std::pow(0.5, 5) * c0.b22, kRoundOff * c0.b22);  // b22 ~ omega^5
   EXPECT_NEAR(std::abs(half.wave_heave), 0.25 * std::abs(table.cell(0, 0).solution.wave_heave), kRoundOff);
   // a33 continues linearly in ln omega with the slope between the two lowest grid frequencies (1, 2 rad/s).
   EXPECT_NEAR(half.coefficients.a33, c0.a33 - (c1.a33 - c0.a33), kRoundOff * c0.a33);
   EXPECT_GT(half.coefficients.a33, c0.a33);  // growing like ln(1/omega)
   // a22 tends linearly in omega^2 to the limit the two lowest grid frequencies (1 and 2 rad/s) give.
-  EXPECT_NEAR(half.coefficients.a22, c0.a22 + (c1.a22 - c0.a22) * (0.25 - 1.0) / (4.0 - 1.0), kRoundOff * c0.a22);
+  EXPECT_NEAR(half.coefficients.a22, c0.a22 + (c1.a22 - c0.a22) * (0.25 - 1.0) / (4.0 - 1.0),
+              kRoundOff * c0.a22);
   const SectionState high = table.at(0, 10.0);
   EXPECT_EQ(high.coefficients.a22, table.cell(0, 3).solution.coefficients.a22);
   EXPECT_THROW(table.at(0, 0.0), ModelError);
@@ -105,11 +106,13 @@ TEST(SectionTable, CarriesTheOptionsItsCellsWereSolvedWith) {
   EXPECT_EQ(lid.solve_options().panels_per_segment, 2);
   EXPECT_EQ(lid.solve_options().irregular, IrregularFrequencyMode::lid);
   EXPECT_EQ(lid.solve_options().lid.omega_max, 5.0);  // the highest grid frequency
-  const SectionSolution again = solve_section(input.contours[0], input.kinds[0], 2.0, input.density, input.gravity,
-                                              lid.solve_options());
+  const SectionSolution again = solve_section(input.contours[0], input.kinds[0], 2.0, input.density,
+                                              input.gravity, lid.solve_options());
   EXPECT_EQ(again.panels.size(), lid.panels(0).size());
-  EXPECT_DOUBLE_EQ(again.lid_depth, lid.cell(0, 1).solution.lid_depth);  // the lid placed for 5 rad/s, not for 2
-  EXPECT_NEAR(again.coefficients.a33, lid.cell(0, 1).solution.coefficients.a33, kSameSolve * std::abs(again.coefficients.a33));
+  EXPECT_DOUBLE_EQ(again.lid_depth,
+                   lid.cell(0, 1).solution.lid_depth);  // the lid placed for 5 rad/s, not for 2
+  EXPECT_NEAR(again.coefficients.a33, lid.cell(0, 1).solution.coefficients.a33,
+              kSameSolve * std::abs(again.coefficients.a33));
   input.options.irregular = IrregularFrequencyMode::interpolate;
   EXPECT_EQ(build_section_table(input).solve_options().irregular, IrregularFrequencyMode::none);
 }

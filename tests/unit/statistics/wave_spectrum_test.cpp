@@ -36,8 +36,8 @@ TEST(WaveSpectrum, BothSpectraHaveTheVarianceOfTheirSignificantHeight) {
   const auto omega = frequencies(0.05, 200.0, 400);
   for (SpectrumKind kind : {SpectrumKind::bretschneider, SpectrumKind::jonswap}) {
     const SeaState sea{kind, 4.0, 10.0, 3.3};
-    const ResponseMoments m = response_moments({{omega, std::vector<double>(omega.size(), 1.0), 180.0, 1.0}}, sea, 0.0,
-                                               kGravity);
+    const ResponseMoments m =
+        response_moments({{omega, std::vector<double>(omega.size(), 1.0), 180.0, 1.0}}, sea, 0.0, kGravity);
     EXPECT_NEAR(m.m0 / (sea.hs * sea.hs / 16.0), 1.0, kM0Tolerance);
     EXPECT_NEAR(m.significant_amplitude(), sea.hs / 2.0, kM0Tolerance * sea.hs);
   }
@@ -50,7 +50,8 @@ TEST(WaveSpectrum, TheSecondMomentAtZeroSpeedIsTheBretschneiderClosedForm) {
   const double wp = 2.0 * std::numbers::pi / sea.tp;
   const ResponseMoments m =
       response_moments({{omega, std::vector<double>(omega.size(), 1.0), 90.0, 1.0}}, sea, 5.0, kGravity);
-  EXPECT_NEAR(m.m2e / (sea.hs * sea.hs / 16.0 * wp * wp * std::sqrt(5.0 * std::numbers::pi / 4.0)), 1.0, kM2Tolerance);
+  EXPECT_NEAR(m.m2e / (sea.hs * sea.hs / 16.0 * wp * wp * std::sqrt(5.0 * std::numbers::pi / 4.0)), 1.0,
+              kM2Tolerance);
 }
 
 TEST(WaveSpectrum, FollowingSeasIntegrateThroughZeroEncounterFrequency) {

@@ -114,10 +114,12 @@ TEST(Resume, RefusesOtherAxesEvenWithForceAndDoesNotAdviseIt) {
   EXPECT_NE(m.find("not even with --force"), std::string::npos) << m;
   EXPECT_EQ(m.find("--force resumes anyway"), std::string::npos) << m;
   e.force = true;
-  EXPECT_NE(message_of([&] { StoreWriter::resume(path, e); }).find("the Froude numbers differ"), std::string::npos);
+  EXPECT_NE(message_of([&] { StoreWriter::resume(path, e); }).find("the Froude numbers differ"),
+            std::string::npos);
 }
 
-// Every refusal's advice holds: where it offers --force, --force resumes; where it does not, --force is refused too.
+// Every refusal's advice holds: where it offers --force, --force resumes; where it does not, --force is
+// refused too.
 TEST(Resume, TheAdviceOfEveryRefusalIsWhatTheNextResumeDoes) {
   testing::TempDir dir;
   const StoreSpec spec = synthetic_spec();

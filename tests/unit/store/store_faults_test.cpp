@@ -26,7 +26,8 @@ using testing::synthetic_spec;
 std::string whole_store(const testing::TempDir& dir, const std::string& name, const StoreSpec& spec) {
   const std::string path = dir.file(name);
   StoreWriter w = StoreWriter::create(path, spec);
-  for (std::size_t id = 0; id < spec.grid().size(); ++id) w.write(spec.grid().index(id).hull, synthetic_result(spec, id));
+  for (std::size_t id = 0; id < spec.grid().size(); ++id)
+    w.write(spec.grid().index(id).hull, synthetic_result(spec, id));
   HullTable t;
   t.group = "sections";
   t.dims.push_back({"section", 3, {}, "", ""});
@@ -95,7 +96,8 @@ TEST(StoreInUse, AnOverwriteOrAMergeNeverReplacesAStoreThatAnotherProcessHolds) 
     const std::string expected = "the store is in use by process " + std::to_string(holder.pid);
     const std::string create = store_error([&] { StoreWriter::create(path, spec, true); });
     EXPECT_NE(create.find(expected), std::string::npos) << create;
-    const std::string merge = store_error([&] { merge_stores({shard}, path, MergeMode::materialised, true); });
+    const std::string merge =
+        store_error([&] { merge_stores({shard}, path, MergeMode::materialised, true); });
     EXPECT_NE(merge.find(expected), std::string::npos) << merge;
     const std::string resume = store_error([&] { StoreWriter::resume(path, {}); });
     EXPECT_NE(resume.find(expected), std::string::npos) << resume;
@@ -181,12 +183,12 @@ TEST(Corruption, AFlippedByteInAnyKindOfChunkIsAStoreErrorNamingTheVariableAndTh
     const char* variable;  // as the reader names it
   };
   const Case cases[] = {
-      {"/motion", {0, 1, 1, 1, 0, 0, 0}, "motion"},                     // f64, shuffle + deflate
-      {"/roll_amplitude", {0, 1, 1, 1}, "roll_amplitude"},              // f64, unfiltered
-      {"/status", {0, 1, 1, 1}, "status"},                              // i8
-      {"/roll_converged", {0, 1, 1, 1}, "roll_converged"},              // u8
-      {"/roll_iterations", {0, 1, 1, 1}, "roll_iterations"},            // i32
-      {"/done", {0, 1, 1, 1}, "done"},                                  // the commit marker
+      {"/motion", {0, 1, 1, 1, 0, 0, 0}, "motion"},                                 // f64, shuffle + deflate
+      {"/roll_amplitude", {0, 1, 1, 1}, "roll_amplitude"},                          // f64, unfiltered
+      {"/status", {0, 1, 1, 1}, "status"},                                          // i8
+      {"/roll_converged", {0, 1, 1, 1}, "roll_converged"},                          // u8
+      {"/roll_iterations", {0, 1, 1, 1}, "roll_iterations"},                        // i32
+      {"/done", {0, 1, 1, 1}, "done"},                                              // the commit marker
       {"/hulls/wigley_I/sectional_load", {1, 1, 1, 0, 0, 0, 0}, "sectional_load"},  // a hull-group variable
   };
   for (const Case& c : cases) {
@@ -226,7 +228,8 @@ TEST(ResumeHistory, AForcedResumeRecordsItsConfigVersionAndConditions) {
   {
     StoreWriter w = StoreWriter::resume(path, e);
     ASSERT_EQ(w.warnings().size(), 1u);
-    EXPECT_NE(w.warnings()[0].find("written by SeaSweep 0.1.0-test and is resumed by 9.9.9"), std::string::npos);
+    EXPECT_NE(w.warnings()[0].find("written by SeaSweep 0.1.0-test and is resumed by 9.9.9"),
+              std::string::npos);
     for (std::size_t id : w.pending()) w.write(spec.grid().index(id).hull, synthetic_result(spec, id));
   }
   StoreReader r(path);
@@ -263,7 +266,8 @@ TEST(MergeShards, ComparesHullsByContentNotPathAndSaysWhatDiffers) {
   auto shard = [&](const StoreSpec& spec, const std::string& name, std::size_t k) {
     const std::string path = dir.file(name);
     StoreWriter w = StoreWriter::create(path, spec);
-    for (std::size_t id = k; id < spec.grid().size(); id += 2) w.write(spec.grid().index(id).hull, synthetic_result(spec, id));
+    for (std::size_t id = k; id < spec.grid().size(); id += 2)
+      w.write(spec.grid().index(id).hull, synthetic_result(spec, id));
     w.close();
     return path;
   };
@@ -276,7 +280,9 @@ TEST(MergeShards, ComparesHullsByContentNotPathAndSaysWhatDiffers) {
   StoreSpec c = b;
   c.hulls[1].attributes[5].value = 9.5;  // GM
   const std::string sc = shard(c, "c.h5", 1);
-  const std::string m = store_error([&] { merge_stores({sa, sc}, dir.file("bad.h5"), MergeMode::materialised); });
+  const std::string m = store_error([&] {
+    merge_stores({sa, sc}, dir.file("bad.h5"), MergeMode::materialised);
+  });
   EXPECT_NE(m.find("hull 'box barge' attribute GM 2.25 m vs 9.5 m"), std::string::npos) << m;
 }
 

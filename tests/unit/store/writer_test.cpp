@@ -80,8 +80,10 @@ TEST(StoreWriter, StoresTheCoefficientsOutputAndReadsItBackExactly) {
       r.damping.push_back(testing::synthetic_value(8, id, e));
     }
     for (std::size_t e = 0; e < nw * n; ++e)
-      r.excitation.push_back({testing::synthetic_value(9, id, 2 * e), testing::synthetic_value(9, id, 2 * e + 1)});
-    for (std::size_t w = 0; w < nw; ++w) r.viscous_roll_damping.push_back(testing::synthetic_value(10, id, w));
+      r.excitation.push_back(
+          {testing::synthetic_value(9, id, 2 * e), testing::synthetic_value(9, id, 2 * e + 1)});
+    for (std::size_t w = 0; w < nw; ++w)
+      r.viscous_roll_damping.push_back(testing::synthetic_value(10, id, w));
     // Hull constants: the same for every condition of the hull.
     for (std::size_t e = 0; e < n * n; ++e) {
       r.restoring.push_back(testing::synthetic_value(11, hull, e));
@@ -92,7 +94,8 @@ TEST(StoreWriter, StoresTheCoefficientsOutputAndReadsItBackExactly) {
   const std::string path = dir.file("coefficients.h5");
   {
     StoreWriter w = StoreWriter::create(path, spec, false, every_condition_fsync());
-    for (std::size_t id = 0; id < spec.grid().size(); ++id) w.write(spec.grid().index(id).hull, with_coefficients(id));
+    for (std::size_t id = 0; id < spec.grid().size(); ++id)
+      w.write(spec.grid().index(id).hull, with_coefficients(id));
     w.close();
   }
   StoreReader r(path);

@@ -25,8 +25,10 @@ TEST(WavePhaseIntegrals, MatchQuadratureForShortAndLongWaves) {
   const StripSpan span{-3.2, 1.7};
   for (double kappa : {0.0, 1e-7, 1e-4, 0.3, 2.0, -5.0}) {
     const WavePhaseIntegrals e = wave_phase_integrals(span, kappa);
-    EXPECT_LT(std::abs(e.e0 - simpson(span.x_begin, span.x_end, kappa, 0)), kQuadrature * span.length()) << kappa;
-    EXPECT_LT(std::abs(e.e1 - simpson(span.x_begin, span.x_end, kappa, 1)), kQuadrature * span.length() * 3.2) << kappa;
+    EXPECT_LT(std::abs(e.e0 - simpson(span.x_begin, span.x_end, kappa, 0)), kQuadrature * span.length())
+        << kappa;
+    EXPECT_LT(std::abs(e.e1 - simpson(span.x_begin, span.x_end, kappa, 1)), kQuadrature * span.length() * 3.2)
+        << kappa;
   }
 }
 

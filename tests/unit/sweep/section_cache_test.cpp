@@ -26,8 +26,10 @@ engine::ShipModel wigley_ship() {
   const engine::Buoyancy b = engine::compute_buoyancy(hull);
   engine::AnalysisOptions options;
   options.frequency_grid.count = 8;  // a coarse grid keeps the test fast; accuracy is not under test here
-  return engine::ShipModel{"w", hull, engine::WholeShipMass{1025.0 * b.volume, 0.105, 0.75, 0.75, 0.0, b.zb, std::nullopt},
-                           {}, {}, options, {}, {}};
+  return engine::ShipModel{
+      "w", hull, engine::WholeShipMass{1025.0 * b.volume, 0.105, 0.75, 0.75, 0.0, b.zb, std::nullopt},
+      {},  {},   options,
+      {},  {}};
 }
 
 class Collect : public engine::ResultSink {
@@ -42,7 +44,8 @@ bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
 }
 
 bool same_bytes(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), static_cast<std::size_t>(a.size()) * sizeof(a[0])) == 0;
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), static_cast<std::size_t>(a.size()) * sizeof(a[0])) == 0;
 }
 
 std::string config_error(const std::function<void()>& f) {
@@ -99,15 +102,22 @@ TEST(SectionCache, AnotherKeyOrADamagedFileIsRefusedWithTheReason) {
   const std::string key = section_cache_key(ship, "ab", {});
   write_section_cache(path, "w", key, cells);
   const std::string other = section_cache_key(ship, "cd", {});
-  EXPECT_NE(config_error([&] { read_section_cache(path, "w", other, cells.size()); }).find("was built for hull 'w' with key"),
+  EXPECT_NE(config_error([&] {
+              read_section_cache(path, "w", other, cells.size());
+            }).find("was built for hull 'w' with key"),
             std::string::npos);
-  EXPECT_NE(config_error([&] { read_section_cache(path, "v", key, cells.size()); }).find("but this sweep's hull 'v'"),
+  EXPECT_NE(config_error([&] {
+              read_section_cache(path, "v", key, cells.size());
+            }).find("but this sweep's hull 'v'"),
             std::string::npos);
   std::filesystem::resize_file(path, std::filesystem::file_size(path) - 1);
-  EXPECT_NE(config_error([&] { read_section_cache(path, "w", key, cells.size()); }).find("the section cache is damaged"),
+  EXPECT_NE(config_error([&] {
+              read_section_cache(path, "w", key, cells.size());
+            }).find("the section cache is damaged"),
             std::string::npos);
-  EXPECT_NE(config_error([&] { read_section_cache(dir.file("none.sections"), "w", key, cells.size()); })
-                .find("no section cache for hull 'w'"),
+  EXPECT_NE(config_error([&] {
+              read_section_cache(dir.file("none.sections"), "w", key, cells.size());
+            }).find("no section cache for hull 'w'"),
             std::string::npos);
 }
 
@@ -123,7 +133,8 @@ TEST(SectionCache, ASweepFromCachedCellsIsBitIdenticalToOneThatSolvesThem) {
   testing::TempDir dir;
   const std::string path = dir.file("w.sections"), key = section_cache_key(ship, "ab", {});
   write_section_cache(path, "w", key, engine::solve_section_cells(ship, {}, 1));
-  const std::vector<SectionCell> back = read_section_cache(path, "w", key, 9 * 8);  // 9 interior sections x 8 frequencies
+  const std::vector<SectionCell> back =
+      read_section_cache(path, "w", key, 9 * 8);  // 9 interior sections x 8 frequencies
   plan.section_cells = {std::make_shared<const std::vector<SectionCell>>(back)};
   engine::run_sweep(plan, cached);
   ASSERT_EQ(cached.results.size(), own.results.size());

@@ -18,12 +18,16 @@ TEST(SweepEstimate, CountsTheBenchmarkSweepFromItsConfig) {
   EXPECT_EQ(e.hulls, 1u);
   EXPECT_EQ(e.conditions, 7u * 3u * 2u);
   EXPECT_EQ(e.wavelengths, 30u);
-  EXPECT_EQ(e.section_cells, 39u * static_cast<std::size_t>(engine::kDefaultFrequencyCount));  // 41 stations carry 39 strips
+  EXPECT_EQ(e.section_cells,
+            39u * static_cast<std::size_t>(engine::kDefaultFrequencyCount));  // 41 stations carry 39 strips
   // The motions alone: conditions x wavelengths x 6 complex doubles.
   EXPECT_GT(e.store_bytes, std::uint64_t{42} * 30 * engine::kDegreesOfFreedom * 2 * 8);
   EXPECT_EQ(e.threads, 2);
   // The cells at 6.5 ms and 42 x 30 x 39 section-wavelengths at 16.3 us.
-  EXPECT_NEAR(e.cpu_seconds, 39.0 * engine::kDefaultFrequencyCount * kBenchSecondsPerSectionCell + 42.0 * 30 * 39 * kBenchSecondsPerSectionWavelength, kSumRoundOff);
+  EXPECT_NEAR(e.cpu_seconds,
+              39.0 * engine::kDefaultFrequencyCount * kBenchSecondsPerSectionCell +
+                  42.0 * 30 * 39 * kBenchSecondsPerSectionWavelength,
+              kSumRoundOff);
   EXPECT_TRUE(limit_problems(e).empty());
 }
 

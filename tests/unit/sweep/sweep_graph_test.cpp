@@ -41,7 +41,9 @@ ShipModel wigley_ship(int stations, bool bad_transom = false) {
   options.end_terms = bad_transom;
   options.transom_section = bad_transom ? 999 : 0;
   options.frequency_grid.count = 12;  // a coarse grid keeps the test fast; accuracy is not under test here
-  return ShipModel{"w", hull, WholeShipMass{1025.0 * b.volume, 0.105, 0.75, 0.75, 0.0, b.zb, std::nullopt}, {}, {}, options, {}, {}};
+  return ShipModel{"w", hull, WholeShipMass{1025.0 * b.volume, 0.105, 0.75, 0.75, 0.0, b.zb, std::nullopt},
+                   {},  {},   options,
+                   {},  {}};
 }
 
 SweepControl threads(int n) {
@@ -61,7 +63,8 @@ SweepPlan plan_for(const std::vector<const ShipModel*>& hulls) {
 bool bitwise_equal(const ConditionResult& a, const ConditionResult& b) {
   return a.status == b.status && a.motion.size() == b.motion.size() &&
          std::memcmp(a.motion.data(), b.motion.data(), a.motion.size() * sizeof(a.motion[0])) == 0 &&
-         std::memcmp(a.encounter_frequency.data(), b.encounter_frequency.data(), a.encounter_frequency.size() * sizeof(double)) == 0;
+         std::memcmp(a.encounter_frequency.data(), b.encounter_frequency.data(),
+                     a.encounter_frequency.size() * sizeof(double)) == 0;
 }
 
 TEST(SweepGraph, ResultsAreBitIdenticalForOneAndTwoThreads) {
@@ -72,7 +75,8 @@ TEST(SweepGraph, ResultsAreBitIdenticalForOneAndTwoThreads) {
   const SweepSummary s = run_sweep(plan, two, threads(2));
   ASSERT_EQ(one.results.size(), plan.conditions.size());
   ASSERT_EQ(two.results.size(), plan.conditions.size());
-  for (const auto& [id, r] : one.results) EXPECT_TRUE(bitwise_equal(r, two.results.at(id))) << "condition " << id;
+  for (const auto& [id, r] : one.results)
+    EXPECT_TRUE(bitwise_equal(r, two.results.at(id))) << "condition " << id;
   EXPECT_EQ(s.written, plan.conditions.size());
   EXPECT_FALSE(one.concurrent_ || two.concurrent_);
   EXPECT_FALSE(s.interrupted);

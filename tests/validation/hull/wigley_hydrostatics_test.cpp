@@ -32,9 +32,10 @@ TEST(WigleyIHydrostatics, The81By33ModelMatchesTheExactVolumeAndPublishedValues)
   EXPECT_NEAR(h.bm_t, 0.0349, kPublishedTolerance * 0.0349);
   EXPECT_NEAR(h.bm_l, 3.098, kPublishedTolerance * 3.098);
   RecordProperty("volume_relative_error", std::to_string(h.volume / kExactVolume - 1.0));
-  std::printf("Wigley I 81x33: V %.6f (%+.4f %%), KB %.5f (%+.3f %%), BM_T %.5f (%+.3f %%), BM_L %.4f (%+.3f %%)\n", h.volume,
-              100 * (h.volume / kExactVolume - 1), h.kb, 100 * (h.kb / 0.1069 - 1), h.bm_t, 100 * (h.bm_t / 0.0349 - 1), h.bm_l,
-              100 * (h.bm_l / 3.098 - 1));
+  std::printf(
+      "Wigley I 81x33: V %.6f (%+.4f %%), KB %.5f (%+.3f %%), BM_T %.5f (%+.3f %%), BM_L %.4f (%+.3f %%)\n",
+      h.volume, 100 * (h.volume / kExactVolume - 1), h.kb, 100 * (h.kb / 0.1069 - 1), h.bm_t,
+      100 * (h.bm_t / 0.0349 - 1), h.bm_l, 100 * (h.bm_l / 3.098 - 1));
 }
 
 TEST(WigleyIHydrostatics, FormulaVolumeAgreesWithThePublishedExactValue) {
@@ -52,8 +53,8 @@ TEST(WigleyIHydrostatics, VolumeErrorFallsAtSecondOrderAsStationsAndOffsetsIncre
   }
   for (std::size_t k = 0; k + 1 < errors.size(); ++k) {
     const double order = std::log2(errors[k] / errors[k + 1]);
-    EXPECT_GT(order, kMinimumOrder) << "refinement " << k << ": errors " << errors[k] << " -> " << errors[k + 1]
-                                    << " (expected order " << kExpectedOrder << ")";
+    EXPECT_GT(order, kMinimumOrder) << "refinement " << k << ": errors " << errors[k] << " -> "
+                                    << errors[k + 1] << " (expected order " << kExpectedOrder << ")";
   }
 }
 
@@ -63,8 +64,10 @@ TEST(WigleyIHydrostatics, KbAndBmConvergeTowardsTheirFineModelValues) {
   const Hydrostatics fine = compute_hydrostatics(test::wigley_hull(w, 641, 257), mass);
   double previous_error = 1.0;
   for (int k = 0; k < 3; ++k) {
-    const Hydrostatics h = compute_hydrostatics(test::wigley_hull(w, 20 * (1 << k) + 1, 8 * (1 << k) + 1), mass);
-    const double error = std::max({std::abs(h.kb / fine.kb - 1), std::abs(h.bm_t / fine.bm_t - 1), std::abs(h.bm_l / fine.bm_l - 1)});
+    const Hydrostatics h =
+        compute_hydrostatics(test::wigley_hull(w, 20 * (1 << k) + 1, 8 * (1 << k) + 1), mass);
+    const double error = std::max(
+        {std::abs(h.kb / fine.kb - 1), std::abs(h.bm_t / fine.bm_t - 1), std::abs(h.bm_l / fine.bm_l - 1)});
     EXPECT_LT(error, previous_error / 3.0) << "refinement " << k;  // second order: about 4x per halving
     previous_error = error;
   }

@@ -34,13 +34,15 @@ struct Reference {
 };
 
 Reference read_reference() {
-  const test::CsvTable table(SEASWEEP_SOURCE_DIR "/tests/data/s175_roll_damping/s175_roll_damping_ikeda_ittc_code_values.csv");
+  const test::CsvTable table(SEASWEEP_SOURCE_DIR
+                             "/tests/data/s175_roll_damping/s175_roll_damping_ikeda_ittc_code_values.csv");
   Reference r;
   for (const auto& row : table.rows()) {
     if (row.text("case") == "V0")
       r.zero_speed[row.text("quantity")] = row.number("value");
     else
-      r.by_speed[row.text("quantity")][static_cast<int>(std::lround(row.number("V_mps")))] = row.number("value");
+      r.by_speed[row.text("quantity")][static_cast<int>(std::lround(row.number("V_mps")))] =
+          row.number("value");
   }
   return r;
 }

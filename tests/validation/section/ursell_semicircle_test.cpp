@@ -20,7 +20,8 @@ struct UrsellRow {
 std::vector<UrsellRow> read_ursell() {
   const test::CsvTable table(SEASWEEP_SOURCE_DIR "/tests/data/ursell1949_semicircle_heave/ursell.csv");
   std::vector<UrsellRow> rows;
-  for (const auto& row : table.rows()) rows.push_back({row.number("KR"), row.number("Ca"), row.number("Cb"), row.number("Abar")});
+  for (const auto& row : table.rows())
+    rows.push_back({row.number("KR"), row.number("Ca"), row.number("Cb"), row.number("Abar")});
   return rows;
 }
 

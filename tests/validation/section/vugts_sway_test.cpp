@@ -22,9 +22,11 @@ struct Point {
 };
 
 std::vector<Point> read_vugts() {
-  const test::CsvTable table(SEASWEEP_SOURCE_DIR "/tests/data/vugts1968_semicircle_sway/vugts_sway_theory.csv");
+  const test::CsvTable table(SEASWEEP_SOURCE_DIR
+                             "/tests/data/vugts1968_semicircle_sway/vugts_sway_theory.csv");
   std::vector<Point> points;
-  for (const auto& row : table.rows()) points.push_back({row.text("quantity"), row.number("wstar"), row.number("value")});
+  for (const auto& row : table.rows())
+    points.push_back({row.text("quantity"), row.number("wstar"), row.number("value")});
   return points;
 }
 

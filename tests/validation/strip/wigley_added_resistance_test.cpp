@@ -24,7 +24,8 @@ std::vector<Peak> measured_peaks() {
   const test::CsvTable table(SEASWEEP_SOURCE_DIR "/tests/data/wigley/wigley_journee1992_measured_values.csv");
   std::vector<Peak> out;
   for (const auto& row : table.rows()) {
-    if (row.text("quantity") == "Raw_peak") out.push_back({row.text("model"), row.number("Fn"), row.number("value")});
+    if (row.text("quantity") == "Raw_peak")
+      out.push_back({row.text("model"), row.number("Fn"), row.number("value")});
   }
   return out;
 }
@@ -92,7 +93,8 @@ TEST(WigleyAddedResistance, PeaksInHeadWavesOfTheSlenderHullsAtModerateSpeedAgre
   for (double fn : {0.2, 0.3}) EXPECT_GT(computed.at({"I", fn}), computed.at({"III", fn})) << "Fn " << fn;
   for (const Peak& p : peaks) {
     if (p.model == "I" && (p.fn == 0.2 || p.fn == 0.3)) {
-      const auto iii = std::find_if(peaks.begin(), peaks.end(), [&](const Peak& q) { return q.model == "III" && q.fn == p.fn; });
+      const auto iii = std::find_if(peaks.begin(), peaks.end(),
+                                    [&](const Peak& q) { return q.model == "III" && q.fn == p.fn; });
       ASSERT_NE(iii, peaks.end());
       EXPECT_GT(p.measured, iii->measured) << "the measured ranking at Fn " << p.fn;
     }

@@ -27,7 +27,8 @@ std::vector<Measurement> measurements() {
   std::vector<Measurement> out;
   for (const auto& row : table.rows()) {
     const std::string& quantity = row.text("quantity");
-    if (row.text("x_name") != "lambda_over_L" || (quantity != "heave_rao" && quantity != "pitch_rao_2pi")) continue;
+    if (row.text("x_name") != "lambda_over_L" || (quantity != "heave_rao" && quantity != "pitch_rao_2pi"))
+      continue;
     out.push_back({row.text("model"), row.number("Fn"), row.number("x"), row.number("value"), quantity});
   }
   return out;
@@ -58,10 +59,13 @@ TEST(WigleyHeadSeas, HeaveAndPitchOfWigleyIAndIIIAgreeWithJourneesMeasurements) 
       const bool heave = m.quantity == "heave_rao";
       const double computed = std::abs(r.motion[heave ? 2 : 4]);
       const double measured = heave ? m.value : m.value * m.ratio;  // 2 pi zeta_a / L -> k zeta_a
-      const double band = heave ? (m.fn >= 0.3 && m.ratio <= 1.5 ? kHeaveResonanceBand : kHeaveBand) : kPitchBand;
-      std::printf("Wigley %-3s Fn %.1f lambda/L %.3f %-5s computed %.3f measured %.3f (%+.1f %%)\n", model.c_str(), m.fn, m.ratio,
-                  heave ? "heave" : "pitch", computed, measured, 100.0 * (computed / measured - 1.0));
-      EXPECT_NEAR(computed, measured, band * measured) << "Wigley " << model << " Fn " << m.fn << " lambda/L " << m.ratio;
+      const double band =
+          heave ? (m.fn >= 0.3 && m.ratio <= 1.5 ? kHeaveResonanceBand : kHeaveBand) : kPitchBand;
+      std::printf("Wigley %-3s Fn %.1f lambda/L %.3f %-5s computed %.3f measured %.3f (%+.1f %%)\n",
+                  model.c_str(), m.fn, m.ratio, heave ? "heave" : "pitch", computed, measured,
+                  100.0 * (computed / measured - 1.0));
+      EXPECT_NEAR(computed, measured, band * measured)
+          << "Wigley " << model << " Fn " << m.fn << " lambda/L " << m.ratio;
     }
   }
 }
