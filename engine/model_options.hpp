@@ -35,6 +35,15 @@ enum class SurgeModel {
   soding_uncoupled,
 };
 
+// The wave the relative motion of a point is taken against (docs/theory/point-motion.md §3, §5).
+enum class RelativeMotionWave {
+  // The incident wave at the point's (x, y). The default: it needs no 2-D solve, and it is what
+  // the slamming and deck-wetness criteria of Ochi's method assume.
+  incident,
+  // Also the radiated and diffracted waves, at the hull's waterline beside the point.
+  incident_radiated_diffracted,
+};
+
 struct ModelOptions {
   // The pitch moment of the Froude-Krylov surge pressure (the z n1 part of n5 = z n1 - x n3),
   // i k_x rho g int z e^{kz} cos(k_y y) dV. Default false: STF70 eq. 19 has F5 from the heave
@@ -58,6 +67,9 @@ struct ModelOptions {
   // Default strip_pressure: the manual's surge equation (its eq. 8) carries A13, B13, A15, B15; the
   // manual gives no expressions, so they are the strip pressures integrated with n1 (docs/theory/surge.md).
   SurgeModel surge = SurgeModel::strip_pressure;
+  // Default incident (docs/theory/point-motion.md §3); incident_radiated_diffracted adds the strip
+  // potentials' waves at the waterline beside the point (docs/theory/point-motion.md §5).
+  RelativeMotionWave relative_motion_wave = RelativeMotionWave::incident;
   friend bool operator==(const ModelOptions&, const ModelOptions&) = default;
 };
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/condition/wave_elevation.hpp"
 #include "engine/errors.hpp"
 #include "engine/strip/added_resistance.hpp"
 #include "engine/strip/message_number.hpp"
@@ -48,10 +49,32 @@ void point_outputs(ConditionResult& r, const std::vector<PreparedPoint>& points,
   }
 }
 
+// With relative_motion_wave = incident_radiated_diffracted: the strip potentials' waves at the
+// waterline beside each relative point (docs/theory/point-motion.md §5).
+void add_radiated_diffracted_waves(ConditionResult& r, const PreparedHull& hull, const WavelengthState& s,
+                                   std::size_t w) {
+  std::vector<ShipPoint> at;
+  std::vector<std::size_t> which;
+  for (std::size_t p = 0; p < hull.points.size(); ++p) {
+    if (!hull.points[p].relative) continue;
+    at.push_back(hull.points[p].at);
+    which.push_back(p);
+  }
+  if (at.empty()) return;
+  if (s.speed != 0.0) {
+    throw ModelError("relative_motion_wave",
+                     "the radiated and diffracted waves are available at Fn 0 only (at "
+                     "speed they do not vanish in long waves, docs/theory/point-motion.md §5)");
+  }
+  const std::vector<cd> z = radiated_diffracted_elevation(hull.model, hull.hull, hull.table, s, at);
+  for (std::size_t k = 0; k < which.size(); ++k) r.relative_motion[w * hull.points.size() + which[k]] += z[k];
+}
+
 // A condition whose roll iteration failed keeps only what does not depend on the roll amplitude
 // (ConditionStatus::roll_not_converged): the vertical-plane motions and loads, and A, B, F; at a
-// point off the centreplane the x and z motions (yaw and roll lever y) and the relative motion go too.
-void blank_roll_coupled(ConditionResult& r, const std::vector<PreparedPoint>& points) {
+// point off the centreplane the x and z motions (yaw and roll lever y) and the relative motion go too,
+// and every relative motion that carries the radiated waves.
+void blank_roll_coupled(ConditionResult& r, const std::vector<PreparedPoint>& points, bool radiated_waves) {
   const cd none(std::nan(""), std::nan(""));
   for (std::size_t w = 0; w * kDegreesOfFreedom < r.motion.size(); ++w) {
     for (int j : {1, 3, 5}) r.motion[w * kDegreesOfFreedom + j] = none;  // sway, roll, yaw
@@ -66,7 +89,8 @@ void blank_roll_coupled(ConditionResult& r, const std::vector<PreparedPoint>& po
     for (int c = 0; c < kPointMotionComponents; ++c) {
       if (c % 3 == 1 || off_centre) r.point_motion[i * kPointMotionComponents + c] = none;
     }
-    if (off_centre) r.relative_motion[i] = none;
+    // The radiated waves at the hull side carry sway, roll and yaw at every point.
+    if (off_centre || radiated_waves) r.relative_motion[i] = none;
   }
   std::fill(r.viscous_roll_damping.begin(), r.viscous_roll_damping.end(), std::nan(""));
   r.roll.max_roll_amplitude = r.roll.b44_equivalent = std::nan("");
@@ -164,6 +188,8 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
       for (int j = 0; j < kDegreesOfFreedom; ++j)
         r.motion[w * kDegreesOfFreedom + j] = j < 3 ? s.eta(j) : s.eta(j) / s.wave.wavenumber;
       point_outputs(r, hull.points, s, w);
+      if (m.options.relative_motion_wave == RelativeMotionWave::incident_radiated_diffracted)
+        add_radiated_diffracted_waves(r, hull, s, w);
       if (hull.mean_drafts.size() == m.spans.size())
         r.added_resistance[w] = gerritsma_beukelman(s, m, hull.mean_drafts).coefficient;
       if (options.coefficients) {
@@ -229,7 +255,9 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
     r.message = e.what();
   }
   if (r.status == ConditionStatus::roll_not_converged) {
-    blank_roll_coupled(r, hull.points);
+    blank_roll_coupled(
+        r, hull.points,
+        hull.model.options.relative_motion_wave == RelativeMotionWave::incident_radiated_diffracted);
   } else if (static_cast<int>(r.status) < 0) {
     for (auto* v : {&r.motion, &r.load, &r.pressure, &r.excitation, &r.point_motion, &r.relative_motion})
       std::fill(v->begin(), v->end(), cd(std::nan(""), std::nan("")));

@@ -9,6 +9,12 @@ void ModelOverrides::apply_to(engine::ModelOptions& o) const {
   if (strip_ends) o.strip_ends = *strip_ends;
   if (diffraction_speed_terms) o.diffraction_speed_terms = *diffraction_speed_terms;
   if (surge) o.surge = *surge;
+  if (relative_motion_wave) o.relative_motion_wave = *relative_motion_wave;
+}
+
+const char* relative_motion_wave_name(engine::RelativeMotionWave wave) {
+  return wave == engine::RelativeMotionWave::incident_radiated_diffracted ? "incident_radiated_diffracted"
+                                                                          : "incident";
 }
 
 const char* surge_model_name(engine::SurgeModel model) {
@@ -65,6 +71,15 @@ ModelOverrides read_model_table(TomlTable& root) {
     else
       t->problem("surge", "found '" + *surge + "'; expected \"strip_pressure\" or \"soding_uncoupled\"");
   }
+  if (auto wave = t->string("relative_motion_wave", false)) {
+    if (*wave == "incident")
+      m.relative_motion_wave = engine::RelativeMotionWave::incident;
+    else if (*wave == "incident_radiated_diffracted")
+      m.relative_motion_wave = engine::RelativeMotionWave::incident_radiated_diffracted;
+    else
+      t->problem("relative_motion_wave",
+                 "found '" + *wave + "'; expected \"incident\" or \"incident_radiated_diffracted\"");
+  }
   t->reject_unknown_keys();
   return m;
 }
@@ -80,6 +95,7 @@ std::string write_model_table(const engine::ModelOptions& o) {
   s += std::string("diffraction_speed_terms = \"") + diffraction_speed_terms_name(o.diffraction_speed_terms) +
        "\"\n";
   s += std::string("surge = \"") + surge_model_name(o.surge) + "\"\n";
+  s += std::string("relative_motion_wave = \"") + relative_motion_wave_name(o.relative_motion_wave) + "\"\n";
   return s;
 }
 

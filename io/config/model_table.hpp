@@ -17,6 +17,7 @@ struct ModelOverrides {
   std::optional<engine::StripEnds> strip_ends;
   std::optional<engine::DiffractionSpeedTerms> diffraction_speed_terms;
   std::optional<engine::SurgeModel> surge;
+  std::optional<engine::RelativeMotionWave> relative_motion_wave;
   // Sets the switches that are given and leaves the others.
   void apply_to(engine::ModelOptions& options) const;
   friend bool operator==(const ModelOverrides&, const ModelOverrides&) = default;
@@ -31,6 +32,7 @@ const char* radii_axis_name(engine::RadiiOfGyrationAxis axis);
 const char* strip_ends_name(engine::StripEnds ends);
 const char* diffraction_speed_terms_name(engine::DiffractionSpeedTerms terms);
 const char* surge_model_name(engine::SurgeModel model);
+const char* relative_motion_wave_name(engine::RelativeMotionWave wave);
 
 // The [model] table that reads back to `options` (every key written).
 std::string write_model_table(const engine::ModelOptions& options);

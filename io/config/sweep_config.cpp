@@ -135,6 +135,18 @@ void check_hull_outputs(const SweepConfig& c, TomlProblems& problems) {
             listed + "); the sweep's Froude number " + toml_number(fn) + " is not one of them");
       }
     }
+    // The strip waves of the relative motion are for zero speed only (docs/theory/point-motion.md §5).
+    if (c.model.relative_motion_wave.value_or(h.ship.model.model.relative_motion_wave) ==
+        engine::RelativeMotionWave::incident_radiated_diffracted) {
+      for (double fn : c.matrix.froude_numbers) {
+        if (fn == 0.0) continue;
+        problems.add(h.file + ": hull '" + h.name +
+                     "': [model] relative_motion_wave = \"incident_radiated_diffracted\" "
+                     "is available at Fn 0 only (at speed the strip waves do not vanish in long waves, "
+                     "docs/theory/point-motion.md §5); the sweep's Froude number " +
+                     toml_number(fn) + " is not 0: sweep it with relative_motion_wave = \"incident\"");
+      }
+    }
     if (c.outputs.pressures && h.ship.model.options.pressure_sections.empty()) {
       problems.add(h.file + ": hull '" + h.name +
                    "': outputs.pressures needs the sections to evaluate (Data Card Set 29 STPR; "

@@ -323,7 +323,9 @@ std::vector<VariableDescriptor> make_condition_variables() {
        "m m-1",
        "vertical motion of the local wave relative to the point per wave amplitude, positive when the "
        "water rises past the point; NaN for a point without the relative role",
-       {{"relative_motion_wave", "incident"}},
+       {{"relative_motion_wave",
+         "incident; incident + radiated + diffracted where the hull group attribute "
+         "model_relative_motion_radiated_diffracted is 1"}},
        {},
        points,
        [](const ConditionResult& r) { return complex_values(r.relative_motion); },
@@ -419,6 +421,8 @@ std::vector<NumericAttribute> hull_attributes(const engine::Hull& hull, const en
       {"model_no_diffraction_speed_terms",
        flag(model.diffraction_speed_terms == engine::DiffractionSpeedTerms::none), ""},
       {"model_surge_soding_uncoupled", flag(model.surge == engine::SurgeModel::soding_uncoupled), ""},
+      {"model_relative_motion_radiated_diffracted",
+       flag(model.relative_motion_wave == engine::RelativeMotionWave::incident_radiated_diffracted), ""},
   };
 }
 

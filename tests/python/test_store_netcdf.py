@@ -168,7 +168,7 @@ class StoreOpensAsNetcdf(unittest.TestCase):
                     np.testing.assert_array_equal(g["point_x"].values, [-40.0, -49.5])
                     np.testing.assert_array_equal(g["point_z"].values, [12.0, -6.25])
                     self.assertEqual(g["point_x"].attrs["units"], "m")
-                    self.assertEqual(g["relative_motion"].attrs["relative_motion_wave"], "incident")
+                    self.assertTrue(g["relative_motion"].attrs["relative_motion_wave"].startswith("incident;"))
                     self.assertEqual(g["relative_motion"].attrs["units"], "m m-1")
                     self.assertIn("long_name", g["point_motion"].attrs)
                     for hd in range(3):

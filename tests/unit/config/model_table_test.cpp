@@ -51,6 +51,19 @@ TEST(ModelTable, TheSurgeSwitchIsReadWrittenAndChecked) {
       << e;
 }
 
+TEST(ModelTable, TheRelativeMotionWaveSwitchIsReadWrittenAndChecked) {
+  EXPECT_EQ(engine::ModelOptions{}.relative_motion_wave, engine::RelativeMotionWave::incident);
+  const engine::ShipModel m = read_hull_toml_text(
+      with_model_table("relative_motion_wave = \"incident_radiated_diffracted\"\n"), "box.toml");
+  EXPECT_EQ(m.model.relative_motion_wave, engine::RelativeMotionWave::incident_radiated_diffracted);
+  EXPECT_TRUE(read_hull_toml_text(write_hull_toml(m), "rewritten") == m);
+  const std::string e = error_of(with_model_table("relative_motion_wave = \"total\"\n"));
+  EXPECT_NE(e.find("model.relative_motion_wave: found 'total'; expected \"incident\" or "
+                   "\"incident_radiated_diffracted\""),
+            std::string::npos)
+      << e;
+}
+
 TEST(ModelTable, SetsEverySwitchOfAHullAndSurvivesARoundTrip) {
   const engine::ShipModel m = read_hull_toml_text(
       with_model_table("surge_pressure_pitch_moment = true\npitch_restoring_volume_term = true\n"

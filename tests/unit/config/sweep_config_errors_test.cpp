@@ -207,6 +207,24 @@ TEST(SweepConfigErrors, AnOption2HullAtAFroudeNumberNotInItsFileIsRefused) {
   EXPECT_NO_THROW(read_sweep_config(write(dir, text_of(p))));
 }
 
+TEST(SweepConfigErrors, TheStripWavesOfTheRelativeMotionAreRefusedAtSpeed) {
+  testing::TempDir dir;
+  Parts p;
+  p.conditions =
+      "headings_deg = [180.0]\nfroude_numbers = [0.0, 0.2]\nwave_steepness = [50.0]\nwavelength_ratios = "
+      "[1.0]\n";
+  p.rest = "[model]\nrelative_motion_wave = \"incident_radiated_diffracted\"\n";
+  const std::string m = error_of(text_of(p));
+  EXPECT_NE(m.find("relative_motion_wave = \"incident_radiated_diffracted\" is available at Fn 0 only"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("Froude number 0.2 is not 0"), std::string::npos) << m;
+  EXPECT_EQ(m.find("Froude number 0 is"), std::string::npos) << m;
+  p.conditions =
+      "headings_deg = [180.0]\nfroude_numbers = [0.0]\nwave_steepness = [50.0]\nwavelength_ratios = [1.0]\n";
+  EXPECT_NO_THROW(read_sweep_config(write(dir, text_of(p))));
+}
+
 TEST(SweepConfigErrors, SwitchingMotionsOffIsRefused) {
   expect_refused(with_rest("[outputs]\nmotions = false\n"), "outputs.motions: motions are always computed");
 }
