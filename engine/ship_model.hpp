@@ -21,8 +21,6 @@ struct ConditionMatrix {
   friend bool operator==(const ConditionMatrix&, const ConditionMatrix&) = default;
 };
 
-enum class PrintOption { max, min };  // Set 2 PRNTOP
-
 // Data Card Set 21: the 2-D coefficient grid in nondimensional omega_e sqrt(Lpp/g).
 struct FrequencyGridRequest {
   std::optional<int> count;
@@ -36,10 +34,8 @@ struct AnalysisOptions {
   bool end_terms = false;               // Set 23 IEND = 1: transom end terms at the section `transom_section`
   int transom_section = 0;              // Set 15 IXAST: 1-based sequence number among the NST-2 sections
   std::vector<int> pressure_sections;   // Set 29: 1-based section numbers with pressures (empty: none)
-  std::vector<int> printed_cuts;        // Set 30: 1-based cut numbers printed in the classic report
   FrequencyGridRequest frequency_grid;  // Set 21
   IrregularFrequencyMode irregular_frequencies = IrregularFrequencyMode::lid;  // Set 22
-  PrintOption print = PrintOption::max;
   friend bool operator==(const AnalysisOptions&, const AnalysisOptions&) = default;
 };
 

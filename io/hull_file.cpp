@@ -18,7 +18,7 @@ HullFileFormat hull_file_format(const std::string& path) {
 std::vector<LoadedShip> load_hull_file(const std::string& path, std::optional<double> water_density) {
   std::vector<LoadedShip> ships;
   if (hull_file_format(path) == HullFileFormat::toml) {
-    ships.push_back({read_hull_toml(path), UnitSystem::si});
+    ships.push_back(load_hull_toml(path));
   } else {
     ships = load_deck_ships(path, water_density.value_or(engine::kSeawaterDensity));
   }

@@ -65,13 +65,13 @@ void run(const ConvertOptions& o) {
                             " ships; give --out FILE (ship N > 1 goes to FILE-N)");
     }
     for (std::size_t i = 0; i < ships.size(); ++i)
-      write_output(o.out.empty() ? "" : nth_path(o.out, i), io::write_hull_toml(ships[i].model));
+      write_output(o.out.empty() ? "" : nth_path(o.out, i), io::write_hull_toml(ships[i]));
     return;
   }
   io::Deck deck;
   deck.name1 = "SEASWEEP";
   for (const io::LoadedShip& s : ships)
-    deck.ships.push_back(io::deck_ship_from_model(s.model, deck_units(o.units), o.file));
+    deck.ships.push_back(io::deck_ship_from_model(s, deck_units(o.units), o.file));
   write_output(o.out, io::write_deck(deck));
 }
 

@@ -28,8 +28,7 @@ PreparedHull make_prepared_hull(const ShipModel& ship, SectionTable table) {
   if (const auto* s = std::get_if<std::vector<SectionMass>>(&ship.mass)) masses = *s;
   std::vector<PreparedPoint> points = prepared_points(ship.points, model.hydrostatics.origin_from_fp);
   return {std::move(model),  std::move(table),
-          std::move(roll),   ship.conditions,
-          ship.roll_damping, ship.hull,
+          std::move(roll),   ship.hull,
           std::move(masses), ship.options.pressure_sections,
           std::move(points), sectional_mean_drafts(ship.hull)};
 }

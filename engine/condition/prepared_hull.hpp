@@ -25,9 +25,6 @@ struct PreparedHull {
   StripModel model;
   SectionTable table;
   std::optional<ViscousRollDampingModel> roll_damping;  // absent for roll_damping = "none"
-  // The file's own conditions and roll inputs: THMD (Set 31) and the Set 32 columns are indexed by them.
-  ConditionMatrix own_conditions;
-  RollDampingInput roll_input;
   // For the loads and pressures (engine/loads): the geometry, the sectional masses (empty for
   // whole-ship mass data) and the Set 29 sections; the pressures' 2-D diffraction solves use the
   // table's own options (SectionTable::solve_options).

@@ -14,24 +14,6 @@ namespace {
 
 using cd = std::complex<double>;
 
-std::optional<std::size_t> position(const std::vector<double>& axis, double value) {
-  const auto it = std::find(axis.begin(), axis.end(), value);
-  if (it == axis.end()) return std::nullopt;
-  return static_cast<std::size_t>(it - axis.begin());
-}
-
-// THMD (Set 31): the wave slope varies fastest, then the Froude number, then the heading, over
-// the file's own conditions. A sweep condition outside them has no estimate.
-std::optional<double> roll_estimate(const PreparedHull& hull, const Condition& c) {
-  const ConditionMatrix& own = hull.own_conditions;
-  const auto h = position(own.headings_deg, c.heading_deg), f = position(own.froude_numbers, c.froude_number),
-             s = position(own.wave_steepness, c.wave_steepness);
-  if (!h || !f || !s) return std::nullopt;
-  const std::size_t i = (*h * own.froude_numbers.size() + *f) * own.wave_steepness.size() + *s;
-  if (i >= hull.roll_input.roll_amplitude_estimates.size()) return std::nullopt;
-  return hull.roll_input.roll_amplitude_estimates[i];
-}
-
 // The motions of the hull's points at wavelength w (docs/theory/point-motion.md), for the roles asked.
 void point_outputs(ConditionResult& r, const std::vector<PreparedPoint>& points, const WavelengthState& s,
                    std::size_t w) {
@@ -99,7 +81,8 @@ void blank_roll_coupled(ConditionResult& r, const std::vector<PreparedPoint>& po
 }  // namespace
 
 ConditionResult solve_condition(const PreparedHull& hull, const Condition& condition,
-                                const std::vector<double>& ratios, const SolveOptions& options) {
+                                const std::vector<double>& ratios, const SolveOptions& options,
+                                const ConditionInputs& inputs) {
   ConditionResult r;
   r.condition = condition;
   const std::size_t nw = ratios.size();
@@ -121,22 +104,22 @@ ConditionResult solve_condition(const PreparedHull& hull, const Condition& condi
     }
     std::size_t froude_index = 0;
     if (hull.roll_damping && hull.roll_damping->model() == RollDampingModel::smp_option2) {
-      // Option 2's totals are given per Froude number of the file (Set 32).
-      const auto f = position(hull.own_conditions.froude_numbers, condition.froude_number);
-      if (!f) {
+      // Option 2's totals are given per Froude number of the file (Set 32); io tells which is this
+      // condition's (ConditionInputs).
+      if (!inputs.roll_damping_entry) {
         throw ModelError("viscous roll damping",
                          "Option 2 (IDAMP = 2) gives B2, B3 per Froude number of the hull file (Data Card "
                          "Set 32); Fn = " +
                              message_number(condition.froude_number) + " is not one of them");
       }
-      froude_index = *f;
+      froude_index = *inputs.roll_damping_entry;
     }
     RollIterationOptions roll;
     roll.linearisation = options.roll_linearisation;
     roll.tolerance = options.roll_tolerance;
     roll.max_iterations = options.roll_max_iterations;
     roll.initial_estimate =
-        options.roll_initial_estimate ? options.roll_initial_estimate : roll_estimate(hull, condition);
+        options.roll_initial_estimate ? options.roll_initial_estimate : inputs.roll_amplitude_estimate;
     const double wave_slope = std::numbers::pi / condition.wave_steepness;  // k zeta_a = pi / (lambda/H)
     r.roll = iterate_roll(states, hull.roll_damping ? &*hull.roll_damping : nullptr, wave_slope, froude_index,
                           roll, r.warnings);

@@ -3,6 +3,7 @@
 // wavelengths: a pure function, safe to call from any thread (docs/architecture.md).
 #include <vector>
 
+#include "engine/condition/condition_inputs.hpp"
 #include "engine/condition/prepared_hull.hpp"
 #include "engine/loads/hull_pressure.hpp"
 #include "engine/loads/sectional_loads.hpp"
@@ -19,7 +20,7 @@ struct SolveOptions {
   double roll_tolerance = kRollToleranceRad;
   int roll_max_iterations = kRollMaxIterations;
   std::optional<double>
-      roll_initial_estimate;  // rad, for every condition; otherwise THMD (Set 31) or the wave slope
+      roll_initial_estimate;  // rad, for every condition; otherwise ConditionInputs's or the wave slope
   bool loads = false;         // V2-V6 at every cut (needs sectional mass data, Sets 10-14)
   bool pressures = false;     // at the offset points of the hull's Set 29 sections
   DiffractionPressure diffraction_pressure = DiffractionPressure::uniform;
@@ -33,9 +34,10 @@ struct SolveOptions {
 // Re{X e^{i omega t}} at omega < 0 is the conjugate problem at |omega|), and the viscous roll
 // damping of the hull's model by the quasi-linear roll iteration (engine/roll/roll_iteration.hpp);
 // then the sectional loads and pressures from the same per-wavelength state (engine/loads).
+// `inputs`: what the hull's file gives for this condition (condition_inputs.hpp).
 // Numerical failures become the result's status, never an exception.
 ConditionResult solve_condition(const PreparedHull& hull, const Condition& condition,
                                 const std::vector<double>& wavelength_ratios,
-                                const SolveOptions& options = {});
+                                const SolveOptions& options = {}, const ConditionInputs& inputs = {});
 
 }  // namespace seasweep::engine

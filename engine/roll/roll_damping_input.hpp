@@ -1,6 +1,6 @@
 #pragma once
-// The viscous roll-damping inputs of SMP (Data Card Sets 23-28, 31-33) in SI units.
-#include <optional>
+// The viscous roll-damping inputs of SMP (Data Card Sets 23-28, 32-33) in SI units. Set 31's
+// per-condition estimates are io's (LoadedShip), given to the engine per condition (ConditionInputs).
 #include <vector>
 
 namespace seasweep::engine {
@@ -44,10 +44,8 @@ struct RollDampingInput {
   double bilge_keel_length = 0.0;           // m, AKELL
   double bilge_keel_width = 0.0;            // m, BEAMKL
   std::vector<BilgeKeelSection> bilge_keel_sections;
-  // THMD: estimated maximum roll amplitude per condition, rad; the wave slope varies fastest,
-  // then the Froude number, then the heading (Set 31). Empty or nullopt: the program estimates.
-  std::vector<std::optional<double>> roll_amplitude_estimates;
-  std::vector<RollDampingPair> totals_per_froude;  // Set 32
+  // Set 32, one entry per Froude number of the file; a condition's entry is ConditionInputs's.
+  std::vector<RollDampingPair> totals_per_froude;
   // Set 33: [interior station][Froude number] percentages.
   std::vector<std::vector<RollDampingPair>> percentages;
   friend bool operator==(const RollDampingInput&, const RollDampingInput&) = default;

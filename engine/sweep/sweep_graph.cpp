@@ -193,8 +193,13 @@ SweepSummary run_sweep(const SweepPlan& plan, ResultSink& sink, const SweepContr
         return out;
       }
       const Clock::time_point t0 = Clock::now();
+      const HullConditionInputs* inputs =
+          c.hull < plan.condition_inputs.size() && !plan.condition_inputs[c.hull].empty()
+              ? &plan.condition_inputs[c.hull]
+              : nullptr;
       out.result = solve_condition(*p.prepared, condition_of(plan, grid.index(c.id)),
-                                   plan.matrix.wavelength_ratios, plan.solve_options);
+                                   plan.matrix.wavelength_ratios, plan.solve_options,
+                                   inputs ? inputs->at(c.id % grid.per_hull()) : ConditionInputs{});
       out.result.condition_id = c.id;
       solve_time.add(seconds_since(t0));
       return out;

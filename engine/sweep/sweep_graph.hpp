@@ -30,6 +30,8 @@ struct SweepPlan {
   // Per hull (index as `hulls`), the cells of its section table solved beforehand (a shared cache,
   // solve_section_cells()); null or absent: the graph solves them. Assembled exactly as the graph's own.
   std::vector<std::shared_ptr<const std::vector<SectionCell>>> section_cells;
+  // Per hull (index as `hulls`), what its file gives per condition (io builds it); absent or empty: none.
+  std::vector<HullConditionInputs> condition_inputs;
   ConditionGrid grid() const {
     return {hulls.size(), matrix.headings_deg.size(), matrix.froude_numbers.size(),
             matrix.wave_steepness.size()};

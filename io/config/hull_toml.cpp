@@ -130,7 +130,8 @@ engine::ConditionMatrix read_conditions(TomlTable& root) {
   return c;
 }
 
-engine::AnalysisOptions read_options(TomlTable& root, RollDampingModel& roll_model, std::size_t stations) {
+engine::AnalysisOptions read_options(TomlTable& root, RollDampingModel& roll_model, ReportOptions& report,
+                                     std::size_t stations) {
   engine::AnalysisOptions o;
   auto t = root.table("options", false);
   if (!t) return o;
@@ -147,7 +148,7 @@ engine::AnalysisOptions read_options(TomlTable& root, RollDampingModel& roll_mod
                    ", the last section (end_terms = true; another section would count the stern twice)");
   }
   o.pressure_sections = to_ints(t->integers("pressure_sections", false).value_or(std::vector<long long>{}));
-  o.printed_cuts = to_ints(t->integers("printed_cuts", false).value_or(std::vector<long long>{}));
+  report.printed_cuts = to_ints(t->integers("printed_cuts", false).value_or(std::vector<long long>{}));
   if (auto irr = t->string("irregular_frequencies", false)) {
     bool known = false;
     for (const auto& n : kTreatments) {
@@ -162,9 +163,9 @@ engine::AnalysisOptions read_options(TomlTable& root, RollDampingModel& roll_mod
   }
   if (auto p = t->string("print", false)) {
     if (*p == "max")
-      o.print = engine::PrintOption::max;
+      report.print = PrintOption::max;
     else if (*p == "min")
-      o.print = engine::PrintOption::min;
+      report.print = PrintOption::min;
     else
       t->problem("print", "found '" + *p + "'; expected \"max\" or \"min\"");
   }
@@ -194,7 +195,8 @@ engine::RollDampingPair read_pair(TomlTable& t, const char* linear, const char* 
   return {t.number(linear, true).value_or(0.0), t.number(quadratic, true).value_or(0.0)};
 }
 
-void read_roll_damping(TomlTable& root, engine::RollDampingInput& r) {
+void read_roll_damping(TomlTable& root, engine::RollDampingInput& r,
+                       std::vector<std::optional<double>>& roll_amplitude_estimates) {
   auto t = root.table("viscous_roll_damping", false);
   if (!t) return;
   r.option2_method = static_cast<int>(t->integer("option2_method", false).value_or(0));
@@ -226,7 +228,7 @@ void read_roll_damping(TomlTable& root, engine::RollDampingInput& r) {
   }
   if (auto est = t->numbers("roll_amplitude_estimates_rad", false, true)) {
     for (double v : *est)
-      r.roll_amplitude_estimates.push_back(std::isnan(v) ? std::nullopt : std::optional<double>(v));
+      roll_amplitude_estimates.push_back(std::isnan(v) ? std::nullopt : std::optional<double>(v));
   }
   for (TomlTable& p : t->tables("totals_per_froude", false)) {
     r.totals_per_froude.push_back(read_pair(p, "linear_N_m_s", "quadratic_N_m_s2"));
@@ -247,7 +249,7 @@ void read_roll_damping(TomlTable& root, engine::RollDampingInput& r) {
 
 }  // namespace
 
-engine::ShipModel read_hull_toml_text(std::string_view text, const std::string& file_name) {
+LoadedShip load_hull_toml_text(std::string_view text, const std::string& file_name) {
   const toml::table doc = parse_toml_text(text, file_name);
   TomlProblems problems(file_name);
   TomlTable root(doc, "", problems);
@@ -269,8 +271,10 @@ engine::ShipModel read_hull_toml_text(std::string_view text, const std::string& 
   engine::MassModel mass = read_mass(root);
   engine::ConditionMatrix conditions = read_conditions(root);
   engine::RollDampingInput roll;
-  engine::AnalysisOptions options = read_options(root, roll.model, stations.size());
-  read_roll_damping(root, roll);
+  ReportOptions report;
+  std::vector<std::optional<double>> roll_amplitude_estimates;
+  engine::AnalysisOptions options = read_options(root, roll.model, report, stations.size());
+  read_roll_damping(root, roll, roll_amplitude_estimates);
   engine::ModelOptions model;
   read_model_table(root).apply_to(model);
   std::vector<engine::ShipPointRequest> points = read_points_table(root);
@@ -286,26 +290,21 @@ engine::ShipModel read_hull_toml_text(std::string_view text, const std::string& 
                            model,           std::move(points)};
     engine::compute_hydrostatics(ship.hull, ship.mass,
                                  ship.model);  // validates the mass data, the beam and GM before any work
-    return ship;
+    return {std::move(ship), UnitSystem::si, std::move(report), std::move(roll_amplitude_estimates)};
   } catch (const engine::ModelError& e) {
     throw ConfigError(file_name + ": " + e.what());
   }
 }
 
-engine::ShipModel read_hull_toml(const std::string& path) {
-  return read_hull_toml_text(read_text_file(path), path);
+LoadedShip load_hull_toml(const std::string& path) { return load_hull_toml_text(read_text_file(path), path); }
+
+engine::ShipModel read_hull_toml_text(std::string_view text, const std::string& file_name) {
+  return load_hull_toml_text(text, file_name).model;
 }
+
+engine::ShipModel read_hull_toml(const std::string& path) { return load_hull_toml(path).model; }
 
 namespace {
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
 
 template <class T, class F>
 std::string array(const std::vector<T>& v, F format) {
@@ -321,13 +320,14 @@ std::string ints(const std::vector<int>& v) {
 
 }  // namespace
 
-std::string write_hull_toml(const engine::ShipModel& m) {
+std::string write_hull_toml(const LoadedShip& ship) {
+  const engine::ShipModel& m = ship.model;
   std::ostringstream o;
   const engine::Hull& h = m.hull;
   o << "# SeaSweep hull file (docs/hull-format.md). SI units; x is measured aft from the FP.\n";
-  o << "schema = " << quoted(kSchema) << "\n";
-  o << "name = " << quoted(h.name()) << "\n";
-  o << "title = " << quoted(m.title) << "\n";
+  o << "schema = " << toml_string(kSchema) << "\n";
+  o << "name = " << toml_string(h.name()) << "\n";
+  o << "title = " << toml_string(m.title) << "\n";
   o << "lpp_m = " << toml_number(h.lpp()) << "\n";
   o << "beam_m = " << toml_number(h.beam()) << "\n";
   o << "water_density_kg_m3 = " << toml_number(h.water_density()) << "\n";
@@ -339,13 +339,13 @@ std::string write_hull_toml(const engine::ShipModel& m) {
   o << "end_terms = " << (op.end_terms ? "true" : "false") << "\n";
   o << "transom_section = " << op.transom_section << "\n";
   o << "pressure_sections = " << ints(op.pressure_sections) << "\n";
-  o << "printed_cuts = " << ints(op.printed_cuts) << "\n";
+  o << "printed_cuts = " << ints(ship.report.printed_cuts) << "\n";
   for (const auto& n : kTreatments) {
-    if (n.value == op.irregular_frequencies) o << "irregular_frequencies = " << quoted(n.name) << "\n";
+    if (n.value == op.irregular_frequencies) o << "irregular_frequencies = " << toml_string(n.name) << "\n";
   }
-  o << "print = " << quoted(op.print == engine::PrintOption::max ? "max" : "min") << "\n";
+  o << "print = " << toml_string(ship.report.print == PrintOption::max ? "max" : "min") << "\n";
   for (const auto& n : kRollModels) {
-    if (n.model == m.roll_damping.model) o << "roll_damping = " << quoted(n.name) << "\n";
+    if (n.model == m.roll_damping.model) o << "roll_damping = " << toml_string(n.name) << "\n";
   }
   const engine::FrequencyGridRequest& fg = op.frequency_grid;
   if (fg.count || fg.min_nondimensional || fg.max_nondimensional) {
@@ -390,14 +390,14 @@ std::string write_hull_toml(const engine::ShipModel& m) {
   o << "option2_method = " << r.option2_method << "\n";
   o << "kinematic_viscosity_m2_s = " << toml_number(r.kinematic_viscosity) << "\n";
   o << "submerged_length_m = " << toml_number(r.submerged_length) << "\n";
-  o << "flow = " << quoted(r.flow == engine::FlowRegime::laminar ? "laminar" : "turbulent") << "\n";
+  o << "flow = " << toml_string(r.flow == engine::FlowRegime::laminar ? "laminar" : "turbulent") << "\n";
   o << "eddy_shape_class = " << ints(r.eddy_shape_class) << "\n";
   o << "bilge_radius_m = " << numbers(r.bilge_radius) << "\n";
   o << "bilge_keels = " << (r.bilge_keels ? "true" : "false") << "\n";
   o << "bilge_keel_length_m = " << toml_number(r.bilge_keel_length) << "\n";
   o << "bilge_keel_width_m = " << toml_number(r.bilge_keel_width) << "\n";
   std::vector<double> est;
-  for (const auto& e : r.roll_amplitude_estimates) est.push_back(e.value_or(std::nan("")));
+  for (const auto& e : ship.roll_amplitude_estimates) est.push_back(e.value_or(std::nan("")));
   o << "roll_amplitude_estimates_rad = " << numbers(est) << "\n";
   for (const engine::BilgeKeelSection& b : r.bilge_keel_sections) {
     o << "\n[[viscous_roll_damping.bilge_keel_sections]]\n";
@@ -435,8 +435,8 @@ std::string write_hull_toml(const engine::ShipModel& m) {
       z.push_back(p.z);
     }
     if (s.kind != engine::classify_contour(s.offsets)) {
-      o << "kind = " << quoted(s.kind == engine::SectionKind::submerged ? "submerged" : "surface-piercing")
-        << "\n";
+      o << "kind = "
+        << toml_string(s.kind == engine::SectionKind::submerged ? "submerged" : "surface-piercing") << "\n";
     }
     o << "y_m = " << numbers(y) << "\n";
     o << "z_m = " << numbers(z) << "\n";

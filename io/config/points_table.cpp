@@ -11,15 +11,6 @@ namespace {
 constexpr const char* kMotion = "motion";
 constexpr const char* kRelative = "relative";
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 }  // namespace
 
 std::vector<engine::ShipPointRequest> read_points_table(TomlTable& root) {
@@ -69,9 +60,9 @@ std::string write_points_table(const std::vector<engine::ShipPointRequest>& poin
   std::string o;
   for (const engine::ShipPointRequest& p : points) {
     std::string roles;
-    if (p.motion) roles += quoted(kMotion);
-    if (p.relative) roles += (roles.empty() ? "" : ", ") + quoted(kRelative);
-    o += "\n[[points]]\nname = " + quoted(p.name) + "\nx_from_fp_m = " + toml_number(p.x_from_fp) +
+    if (p.motion) roles += toml_string(kMotion);
+    if (p.relative) roles += (roles.empty() ? "" : ", ") + toml_string(kRelative);
+    o += "\n[[points]]\nname = " + toml_string(p.name) + "\nx_from_fp_m = " + toml_number(p.x_from_fp) +
          "\ny_m = " + toml_number(p.y) + "\nz_m = " + toml_number(p.z) + "\nroles = [" + roles + "]\n";
   }
   return o;

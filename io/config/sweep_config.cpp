@@ -9,6 +9,7 @@
 #include <numbers>
 #include <set>
 
+#include "io/axis_match.hpp"
 #include "io/config/decimal_range.hpp"
 #include "io/config/points_table.hpp"
 #include "io/config/sweep_units.hpp"
@@ -119,15 +120,15 @@ void check_hull_outputs(const SweepConfig& c, TomlProblems& problems) {
                    std::to_string(kMaxFrequencyCount) +
                    " (kMaxFrequencyCount, docs/sweep-config.md \"Limits\")");
     }
-    // Option 2's totals B2, B3 are per Froude number of the hull file (Set 32), matched exactly as
-    // solve_condition matches them: another Fn would fail every condition of the hull, after its
-    // section table is built.
+    // Option 2's totals B2, B3 are per Froude number of the hull file (Set 32), matched by the axis
+    // rule (io/axis_match.hpp) as condition_inputs matches them: another Fn would fail every condition
+    // of the hull, after its section table is built.
     if (h.ship.model.roll_damping.model == engine::RollDampingModel::smp_option2) {
       const std::vector<double>& own = h.ship.model.conditions.froude_numbers;
       std::string listed;
       for (double fn : own) listed += (listed.empty() ? "" : ", ") + toml_number(fn);
       for (double fn : c.matrix.froude_numbers) {
-        if (std::find(own.begin(), own.end(), fn) != own.end()) continue;
+        if (axis_position(own, fn)) continue;
         problems.add(
             h.file + ": hull '" + h.name +
             "': viscous roll damping Option 2 (IDAMP = 2; roll_damping = \"smp-option2\" in "

@@ -72,4 +72,8 @@ std::string read_text_file(const std::string& path);
 // Formats a double so that it reads back exactly (shortest round-trip form, with a decimal point).
 std::string toml_number(double v);
 
+// A TOML basic string that reads back to `s`: quotes, backslashes and every control character
+// (U+0000-U+001F, U+007F) escaped, as the TOML 1.0 specification requires; other bytes as they are.
+std::string toml_string(const std::string& s);
+
 }  // namespace seasweep::io

@@ -104,8 +104,8 @@ UnitSystem unit_system(DeckUnits units) {
   return UnitSystem::si;
 }
 
-engine::ShipModel ship_from_deck(const Ship& d, const std::string& file, const std::string& name,
-                                 double water_density) {
+LoadedShip ship_from_deck(const Ship& d, const std::string& file, const std::string& name,
+                          double water_density) {
   const UnitFactors u = unit_factors(d.units);
   const double lpp = d.ell * u.length;
   const double station_length = lpp / 20.0;  // SMP's stations: FP 0, AP 20 (manual III-A.1)
@@ -186,7 +186,6 @@ engine::ShipModel ship_from_deck(const Ship& d, const std::string& file, const s
     r.bilge_keel_sections.push_back(
         {b.rfd * u.length, b.deltad * u.length, b.rkcd * u.length, b.sd * u.length, b.cosphd, b.phid});
   }
-  r.roll_amplitude_estimates = d.thmd;
   for (std::size_t j = 0; j < d.b2.size(); ++j)
     r.totals_per_froude.push_back({d.b2[j] * u.moment(), d.b3[j] * u.moment()});
   for (std::size_t k = 0; k < d.pb2.size(); ++k) {
@@ -212,15 +211,11 @@ engine::ShipModel ship_from_deck(const Ship& d, const std::string& file, const s
   for (std::size_t k = 0; k < d.stpr.size(); ++k) {
     if (d.stpr[k] != 0.0) o.pressure_sections.push_back(static_cast<int>(k) + 1);
   }
-  for (std::size_t k = 0; k < d.stld.size(); ++k) {
-    if (d.stld[k] != 0.0) o.printed_cuts.push_back(static_cast<int>(k) + 1);
-  }
   o.frequency_grid = {d.nfr, d.omin, d.omax};
   // IRR = 2 asks for SMP's interpolation; IRR = 1 ("none exist") and blank get the lid, which is
   // exact where there are none and removes them where there are (docs/deck-format.md).
   o.irregular_frequencies =
       d.irr == 2 ? engine::IrregularFrequencyMode::interpolate : engine::IrregularFrequencyMode::lid;
-  o.print = d.prntop == "MIN" ? engine::PrintOption::min : engine::PrintOption::max;
 
   const double gravity = d.grav * u.length;
   try {
@@ -228,7 +223,12 @@ engine::ShipModel ship_from_deck(const Ship& d, const std::string& file, const s
     engine::ShipModel model{
         d.title, std::move(hull), std::move(mass), std::move(r), std::move(c), std::move(o), {}, {}};
     engine::compute_hydrostatics(model.hull, model.mass);  // validates the buoyancy and the mass data
-    return model;
+    ReportOptions report;
+    report.print = d.prntop == "MIN" ? PrintOption::min : PrintOption::max;
+    for (std::size_t k = 0; k < d.stld.size(); ++k) {
+      if (d.stld[k] != 0.0) report.printed_cuts.push_back(static_cast<int>(k) + 1);
+    }
+    return {std::move(model), unit_system(d.units), std::move(report), d.thmd};
   } catch (const engine::ModelError& e) {
     const bool mass_problem =
         e.field().find("mass") != std::string::npos || e.field().find("radius") != std::string::npos;
@@ -243,13 +243,13 @@ std::vector<LoadedShip> load_deck_ships(const std::string& path, double water_de
   std::vector<LoadedShip> ships;
   for (std::size_t i = 0; i < deck.ships.size(); ++i) {
     const std::string name = i == 0 ? stem : stem + "-" + std::to_string(i + 1);
-    ships.push_back(
-        {ship_from_deck(deck.ships[i], path, name, water_density), unit_system(deck.ships[i].units)});
+    ships.push_back(ship_from_deck(deck.ships[i], path, name, water_density));
   }
   return ships;
 }
 
-Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std::string& source) {
+Ship deck_ship_from_model(const LoadedShip& ship, DeckUnits units, const std::string& source) {
+  const engine::ShipModel& m = ship.model;
   const UnitFactors u = unit_factors(units);
   const engine::Hull& h = m.hull;
   const double station_length = h.lpp() / 20.0;
@@ -269,7 +269,7 @@ Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std
   }
 
   Ship d;
-  d.prntop = m.options.print == engine::PrintOption::min ? "MIN" : "MAX";
+  d.prntop = ship.report.print == PrintOption::min ? "MIN" : "MAX";
   d.title = m.title;
   const UnitWords words = unit_words(units);
   d.word = words.word;
@@ -387,7 +387,7 @@ Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std
   }
   if (d.it == 0) {
     d.stld.assign(nsec - 1, 0.0);
-    for (int k : o.printed_cuts) {
+    for (int k : ship.report.printed_cuts) {
       if (k < 1 || static_cast<std::size_t>(k) > nsec - 1)
         fail("options.printed_cuts", std::to_string(k), "cut numbers 1.." + std::to_string(nsec - 1));
       d.stld[static_cast<std::size_t>(k - 1)] = 1.0;
@@ -433,7 +433,7 @@ Ship deck_ship_from_model(const engine::ShipModel& m, DeckUnits units, const std
                               b.distance_to_cg_axis / u.length, b.root_girth_from_waterline / u.length,
                               b.cos_angle, b.angle});
     }
-    d.thmd = r.roll_amplitude_estimates;
+    d.thmd = ship.roll_amplitude_estimates;
     for (const engine::RollDampingPair& p : r.totals_per_froude) {
       d.b2.push_back(p.linear / u.moment());
       d.b3.push_back(p.quadratic / u.moment());

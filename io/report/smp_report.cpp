@@ -203,7 +203,7 @@ class Report {
     }
     header(s);
     input_echo(s);
-    const bool max = s.model->options.print == engine::PrintOption::max;
+    const bool max = s.hull->ship.report.print == PrintOption::max;
     if (max) {
       hydrostatics(s);
       conditions(s);
@@ -232,7 +232,7 @@ class Report {
     line(" TITLE " + m.title);
     line(format(" UNITS: LENGTH %s, FORCE %s, MOMENT %s%s   PRNTOP = %s", s.u.length.c_str(),
                 s.u.force.c_str(), s.u.moment.c_str(), is_deck_ ? " (DATA CARD SET 4)" : " (SI: A TOML HULL)",
-                m.options.print == engine::PrintOption::max ? "MAX" : "MIN"));
+                s.hull->ship.report.print == PrintOption::max ? "MAX" : "MIN"));
     rule('=');
   }
 
@@ -521,7 +521,8 @@ class Report {
       line("   LOADS WERE NOT COMPUTED FOR THIS CONDITION");
       return;
     }
-    if (m.options.printed_cuts.empty()) {
+    const std::vector<int>& printed = s.hull->ship.report.printed_cuts;
+    if (printed.empty()) {
       line("   LOADS: NO CUT IS SELECTED FOR PRINTING (DATA CARD SET 30, STLD)");
       return;
     }
@@ -531,7 +532,7 @@ class Report {
     const auto& ratios = config_.matrix.wavelength_ratios;
     const engine::Hull& hull = m.hull;
     const double rho_g = hull.water_density() * hull.gravity(), b = hull.beam(), lpp = hull.lpp();
-    for (int k : m.options.printed_cuts) {
+    for (int k : printed) {
       if (k < 1 || static_cast<std::size_t>(k) > r.n_cuts ||
           static_cast<std::size_t>(k) > s.cuts_from_fp.size()) {
         line(format("   LOADS AT CUT %d: NO SUCH CUT (THE HULL HAS %zu)", k, r.n_cuts));

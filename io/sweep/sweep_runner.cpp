@@ -8,6 +8,7 @@
 #include "engine/hull/hydrostatics.hpp"
 #include "engine/loads/hull_pressure.hpp"
 #include "engine/strip/strip_model.hpp"
+#include "io/config/condition_inputs.hpp"
 #include "io/errors.hpp"
 #include "io/store/writer.hpp"
 #include "io/sweep/section_cache.hpp"
@@ -240,6 +241,8 @@ SweepOutcome run_sweep_to_store(const SweepConfig& config, const SweepRequest& r
   plan.section_options = config.section_options;
   plan.solve_options = config.solve_options;
   plan.section_cells = section_cells;
+  for (const SweepHull& h : config.hulls)
+    plan.condition_inputs.push_back(condition_inputs(h.ship, config.matrix));
   plan.solve_options.loads = config.outputs.loads;
   plan.solve_options.pressures = config.outputs.pressures;
   plan.solve_options.coefficients = config.outputs.coefficients;

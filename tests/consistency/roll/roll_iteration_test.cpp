@@ -54,9 +54,10 @@ double peak_roll_per_slope(const ConditionResult& r) {
 TEST(RollIteration, ConvergesToTheSameMaximumFromThreeStartingEstimates) {
   std::vector<double> maxima;
   for (double start : {0.01, 0.2, 1.0}) {
-    PreparedHull h = prepared(RollDampingModel::ikeda);
-    h.roll_input.roll_amplitude_estimates = {start};
-    const ConditionResult r = solve_condition(h, {90.0, 0.0, 50.0}, ratios());
+    ConditionInputs in;
+    in.roll_amplitude_estimate = start;
+    const ConditionResult r =
+        solve_condition(prepared(RollDampingModel::ikeda), {90.0, 0.0, 50.0}, ratios(), {}, in);
     ASSERT_TRUE(r.roll.converged) << r.message;
     EXPECT_LE(r.roll.iterations, 15);
     std::printf("start %.2f rad: %d evaluations, max roll %.2f deg, B44eq %.3g N m s\n", start,

@@ -45,8 +45,8 @@ TEST(HullToml, EverySampleHullSurvivesAWriteReadRoundTrip) {
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(SEASWEEP_SOURCE_DIR "/configs/hulls")) {
     if (entry.path().extension() != ".toml") continue;
-    const engine::ShipModel a = read_hull_toml(entry.path().string());
-    const engine::ShipModel b = read_hull_toml_text(write_hull_toml(a), "rewritten");
+    const LoadedShip a = load_hull_toml(entry.path().string());
+    const LoadedShip b = load_hull_toml_text(write_hull_toml(a), "rewritten");
     EXPECT_TRUE(a == b) << entry.path();
     ++files;
   }

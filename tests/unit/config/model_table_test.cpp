@@ -20,6 +20,9 @@ namespace fs = std::filesystem;
 
 std::string box_barge_text() { return read_text_file(SEASWEEP_SOURCE_DIR "/configs/hulls/box-barge.toml"); }
 
+// A TOML hull's ship with no report options or THMD: the model alone.
+LoadedShip loaded(const engine::ShipModel& m) { return {m, UnitSystem::si, {}, {}}; }
+
 std::string with_model_table(const std::string& table) { return box_barge_text() + "\n[model]\n" + table; }
 
 std::string error_of(const std::string& text) {
@@ -44,7 +47,7 @@ TEST(ModelTable, TheSurgeSwitchIsReadWrittenAndChecked) {
   const engine::ShipModel m =
       read_hull_toml_text(with_model_table("surge = \"soding_uncoupled\"\n"), "box.toml");
   EXPECT_EQ(m.model.surge, engine::SurgeModel::soding_uncoupled);
-  EXPECT_TRUE(read_hull_toml_text(write_hull_toml(m), "rewritten") == m);
+  EXPECT_TRUE(read_hull_toml_text(write_hull_toml(loaded(m)), "rewritten") == m);
   const std::string e = error_of(with_model_table("surge = \"manual\"\n"));
   EXPECT_NE(e.find("model.surge: found 'manual'; expected \"strip_pressure\" or \"soding_uncoupled\""),
             std::string::npos)
@@ -56,7 +59,7 @@ TEST(ModelTable, TheRelativeMotionWaveSwitchIsReadWrittenAndChecked) {
   const engine::ShipModel m = read_hull_toml_text(
       with_model_table("relative_motion_wave = \"incident_radiated_diffracted\"\n"), "box.toml");
   EXPECT_EQ(m.model.relative_motion_wave, engine::RelativeMotionWave::incident_radiated_diffracted);
-  EXPECT_TRUE(read_hull_toml_text(write_hull_toml(m), "rewritten") == m);
+  EXPECT_TRUE(read_hull_toml_text(write_hull_toml(loaded(m)), "rewritten") == m);
   const std::string e = error_of(with_model_table("relative_motion_wave = \"total\"\n"));
   EXPECT_NE(e.find("model.relative_motion_wave: found 'total'; expected \"incident\" or "
                    "\"incident_radiated_diffracted\""),
@@ -72,7 +75,7 @@ TEST(ModelTable, SetsEverySwitchOfAHullAndSurvivesARoundTrip) {
   EXPECT_TRUE(m.model.surge_pressure_pitch_moment);
   EXPECT_TRUE(m.model.pitch_restoring_volume_term);
   EXPECT_EQ(m.model.radii_of_gyration_axis, engine::RadiiOfGyrationAxis::origin);
-  EXPECT_TRUE(read_hull_toml_text(write_hull_toml(m), "rewritten") == m);
+  EXPECT_TRUE(read_hull_toml_text(write_hull_toml(loaded(m)), "rewritten") == m);
 }
 
 TEST(ModelTable, TheStripEndsSwitchShapesTheHullsEndStripsAndTheLoadSwitchIsRead) {
@@ -87,7 +90,7 @@ TEST(ModelTable, TheStripEndsSwitchShapesTheHullsEndStripsAndTheLoadSwitchIsRead
   EXPECT_EQ(ends.hull.strip_ends(), engine::StripEnds::extreme_stations);
   EXPECT_DOUBLE_EQ(ends.hull.strips().front().begin_from_fp, ends.hull.stations().front().x_from_fp);
   EXPECT_GT(mid.hull.strips().front().begin_from_fp, mid.hull.stations().front().x_from_fp);
-  EXPECT_TRUE(read_hull_toml_text(write_hull_toml(ends), "rewritten") == ends);
+  EXPECT_TRUE(read_hull_toml_text(write_hull_toml(loaded(ends)), "rewritten") == ends);
   const std::string e =
       error_of(with_model_table("strip_ends = \"ends\"\ndiffraction_speed_terms = \"omega\"\n"));
   EXPECT_NE(e.find("model.strip_ends: found 'ends'; expected \"midpoints\" or \"extreme_stations\""),

@@ -83,8 +83,8 @@ TEST(PointsTable, AHullFileReadsItsPointsInTheHullFileFrameWithTheirRoles) {
 }
 
 TEST(PointsTable, AHullFileWithPointsSurvivesAWriteReadRoundTrip) {
-  const engine::ShipModel a = read_hull_toml_text(std::string(kHull) + kTwoPoints, "tiny.toml");
-  const engine::ShipModel b = read_hull_toml_text(write_hull_toml(a), "rewritten");
+  const LoadedShip a = load_hull_toml_text(std::string(kHull) + kTwoPoints, "tiny.toml");
+  const LoadedShip b = load_hull_toml_text(write_hull_toml(a), "rewritten");
   EXPECT_TRUE(a == b);
 }
 

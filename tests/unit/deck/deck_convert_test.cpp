@@ -47,20 +47,21 @@ TEST(DeckConversion, EverySampleDeckReproducesItsTomlHull) {
 }
 
 TEST(DeckConversion, FeetAndLongTonsConvertToTheSameSiShip) {
-  const engine::ShipModel toml = read_hull_toml(SEASWEEP_SOURCE_DIR "/configs/hulls/box-barge.toml");
+  const LoadedShip toml = load_hull_toml(SEASWEEP_SOURCE_DIR "/configs/hulls/box-barge.toml");
   Deck deck;
   deck.ships.push_back(deck_ship_from_model(toml, DeckUnits::kFeetTons, "box-barge.toml"));
   EXPECT_EQ(deck.ships[0].word, "FEET");
   EXPECT_NEAR(deck.ships[0].ell, 100.0 / 0.3048, 1e-4);
   const Deck again = read_deck_text(write_deck(deck), "feet.dck");
-  const engine::ShipModel si = ship_from_deck(again.ships[0], "feet.dck", "box", toml.hull.water_density());
-  expect_same_hydrostatics(si, toml, "FEET/TONS");
+  const engine::ShipModel si =
+      ship_from_deck(again.ships[0], "feet.dck", "box", toml.model.hull.water_density()).model;
+  expect_same_hydrostatics(si, toml.model, "FEET/TONS");
   // A long ton force per (ft/s^2) is 32,690 kg: the sectional masses come back in kg.
   EXPECT_NEAR(unit_factors(DeckUnits::kFeetTons).mass(), 32690.3, 0.1);
 }
 
 TEST(DeckConversion, StationsOutOfOrderAreReportedAtTheirCard) {
-  const engine::ShipModel toml = read_hull_toml(SEASWEEP_SOURCE_DIR "/configs/hulls/box-barge.toml");
+  const LoadedShip toml = load_hull_toml(SEASWEEP_SOURCE_DIR "/configs/hulls/box-barge.toml");
   Deck deck;
   deck.ships.push_back(deck_ship_from_model(toml, DeckUnits::kMetersNewtons, "box-barge.toml"));
   std::swap(deck.ships[0].st1[3], deck.ships[0].st1[4]);
@@ -78,7 +79,7 @@ TEST(DeckConversion, StationsOutOfOrderAreReportedAtTheirCard) {
 }
 
 Deck box_barge_deck() {
-  const engine::ShipModel toml = read_hull_toml(SEASWEEP_SOURCE_DIR "/configs/hulls/box-barge.toml");
+  const LoadedShip toml = load_hull_toml(SEASWEEP_SOURCE_DIR "/configs/hulls/box-barge.toml");
   Deck deck;
   deck.ships.push_back(deck_ship_from_model(toml, DeckUnits::kMetersNewtons, "box-barge.toml"));
   return read_deck_text(write_deck(deck), "box.dck");
@@ -121,18 +122,19 @@ TEST(DeckConversion, RefusesAMassThatIsNotPositiveAsAnInputError) {
 }
 
 TEST(DeckConversion, RefusesWhatADeckCannotHold) {
-  engine::ShipModel toml = read_hull_toml(SEASWEEP_SOURCE_DIR "/configs/hulls/wigley-1.toml");
-  toml.roll_damping.model = engine::RollDampingModel::ikeda;
+  LoadedShip ship = load_hull_toml(SEASWEEP_SOURCE_DIR "/configs/hulls/wigley-1.toml");
+  const LoadedShip& toml = ship;
+  ship.model.roll_damping.model = engine::RollDampingModel::ikeda;
   EXPECT_THROW(deck_ship_from_model(toml, DeckUnits::kMetersNewtons, "w.toml"), InputError);
-  toml.roll_damping.model = engine::RollDampingModel::none;
-  toml.conditions.wave_steepness = {42.5};
+  ship.model.roll_damping.model = engine::RollDampingModel::none;
+  ship.model.conditions.wave_steepness = {42.5};
   EXPECT_THROW(deck_ship_from_model(toml, DeckUnits::kMetersNewtons, "w.toml"), InputError);
-  toml.conditions.wave_steepness = {40.0};
+  ship.model.conditions.wave_steepness = {40.0};
   EXPECT_NO_THROW(deck_ship_from_model(toml, DeckUnits::kMetersNewtons, "w.toml"));
-  toml.model.pitch_restoring_volume_term = true;  // a deck has no card for a model switch
+  ship.model.model.pitch_restoring_volume_term = true;  // a deck has no card for a model switch
   EXPECT_THROW(deck_ship_from_model(toml, DeckUnits::kMetersNewtons, "w.toml"), InputError);
-  toml.model = {};
-  toml.points = {{"bridge", 0.9, 0.0, 0.3, true, false}};  // nor for [[points]]
+  ship.model.model = {};
+  ship.model.points = {{"bridge", 0.9, 0.0, 0.3, true, false}};  // nor for [[points]]
   try {
     deck_ship_from_model(toml, DeckUnits::kMetersNewtons, "w.toml");
     ADD_FAILURE() << "a hull with [[points]] was written as a deck";

@@ -245,7 +245,7 @@ TEST(SmpReportUnits, FeetTonsDeckPrintsTheDisplacementInLongTons) {
 }
 
 TEST(SmpReportUnits, MetersKilonewtonsDeckPrintsKilonewtonsAndTonnes) {
-  const engine::ShipModel toml = read_hull_toml(SEASWEEP_SOURCE_DIR "/configs/hulls/box-barge.toml");
+  const LoadedShip toml = load_hull_toml(SEASWEEP_SOURCE_DIR "/configs/hulls/box-barge.toml");
   Deck deck;
   deck.name1 = "SEASWEEP";
   deck.ships.push_back(deck_ship_from_model(toml, DeckUnits::kMetersKilonewtons, "box-barge.toml"));
@@ -277,7 +277,7 @@ TEST(SmpReportUnits, TomlHullPrintsInSiAndEchoesItsOwnLines) {
 TEST(SmpReportPrintOption, MinListsTheDataCardsAndOnlyTheConditionsWithoutResults) {
   const Solved& s = golden_run();
   SweepConfig config = s.config;
-  config.hulls[0].ship.model.options.print = engine::PrintOption::min;
+  config.hulls[0].ship.report.print = PrintOption::min;
   const std::string max = smp_report(s.config, s.results);
   const std::string min = smp_report(config, s.results);
 
