@@ -97,7 +97,9 @@ TEST(RollIteration, BilgeKeelsLowerThePeakRoll) {
 
 TEST(RollIteration, OptionTwoWithoutQuadraticDampingReproducesTheLinearSolveExactly) {
   const PreparedHull& h = prepared(RollDampingModel::smp_option2);
-  const ConditionResult r = solve_condition(h, {90.0, 0.0, 50.0}, ratios());
+  ConditionInputs only_entry;  // the one Set 32 pair
+  only_entry.roll_damping_entry = 0;
+  const ConditionResult r = solve_condition(h, {90.0, 0.0, 50.0}, ratios(), {}, only_entry);
   std::vector<std::string> warnings;
   std::vector<WavelengthState> states =
       assemble_wavelengths(h.model, h.table, {90.0, 0.0, 50.0}, ratios(), {}, warnings);
