@@ -9,6 +9,10 @@
 namespace seasweep::io::h5 {
 namespace {
 
+// The metadata cache of an open store (file_access_plist).
+// Its memory is about 15 times its nominal size (HDF5 counts the entries' sizes on disk).
+constexpr std::size_t kMetadataCacheBytes = 256u << 10;
+
 herr_t collect_error(unsigned n, const H5E_error2_t* err, void* client) {
   auto* text = static_cast<std::string*>(client);
   if (n > 0) text->append("; ");
@@ -24,12 +28,21 @@ herr_t collect_error(unsigned n, const H5E_error2_t* err, void* client) {
   return 0;
 }
 
+// HDF5 keeps freed blocks on free lists for reuse, by default up to 16 MiB of blocks and 1 MiB per
+// list, which a store of many hulls fills once and then never reuses; a few hundred KiB serve the
+// writer's steady state as well.
+constexpr int kFreeListGlobalBytes = 1 << 20;
+constexpr int kFreeListBytes = 1 << 16;
+
 // HDF5 1.10.8 crashes (SEGV in H5F__close_cb) when its atexit handler closes a file whose
 // H5Fclose failed earlier, e.g. on a full disk. The store never needs that handler: every handle
 // is closed by RAII, and what the commit protocol flushed is on disk without it. So it is turned
-// off before the library initialises (H5dont_atexit must precede every other HDF5 call).
+// off before the library initialises (H5dont_atexit must precede every other HDF5 call), and the
+// free-list limits are set with it.
 const bool kNoAtexit = [] {
   H5dont_atexit();
+  H5set_free_list_limits(kFreeListGlobalBytes, kFreeListBytes, kFreeListGlobalBytes, kFreeListBytes,
+                         kFreeListGlobalBytes, kFreeListBytes);
   return true;
 }();
 
@@ -172,6 +185,17 @@ PropertyList file_access_plist(const Where& where) {
   check(H5Pset_libver_bounds(p.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST), where, "H5Pset_libver_bounds");
   // Lock the file where the file system supports it; do not fail where it does not (NFS).
   check(H5Pset_file_locking(p.get(), true, true), where, "H5Pset_file_locking");
+  // A bounded metadata cache. HDF5's default grows to 32 MiB while the layout of many hulls is
+  // written (thousands of object headers and B-tree nodes, each touched once); the writer's working
+  // set, the per-condition variables' headers and chunk indices, is far smaller (issue #17).
+  H5AC_cache_config_t cache;
+  cache.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+  check(H5Pget_mdc_config(p.get(), &cache), where, "H5Pget_mdc_config");
+  cache.set_initial_size = true;
+  cache.initial_size = kMetadataCacheBytes;
+  cache.min_size = kMetadataCacheBytes / 2;
+  cache.max_size = kMetadataCacheBytes;
+  check(H5Pset_mdc_config(p.get(), &cache), where, "H5Pset_mdc_config");
   return p;
 }
 

@@ -386,6 +386,14 @@ class Creator {
   }
 
   void create_hull(hid_t hulls, std::size_t index) {
+    // The hull group's scales are closed when the group is complete: a store of many hulls would
+    // otherwise hold every hull's open datasets until the whole layout is written (issue #17).
+    const std::size_t root_scales = keep_.size();
+    create_hull_group(hulls, index);
+    keep_.erase(keep_.begin() + static_cast<std::ptrdiff_t>(root_scales), keep_.end());
+  }
+
+  void create_hull_group(hid_t hulls, std::size_t index) {
     const HullInfo& h = spec_.hulls[index];
     const std::string gpath = "/" + std::string(names::kHullsGroup) + "/" + group_name(h.name);
     const h5::Where w{file_, gpath};
@@ -910,9 +918,9 @@ void OpenStore::open_variables() {
     var.descriptor = &v;
     const std::size_t n = v.placement == Placement::root ? 1 : spec_.hulls.size();
     for (std::size_t h = 0; h < n; ++h) {
+      var.open_.emplace_back();
       if (!stored_for_hull(spec_, v, h) ||
           !stored_in_version(v, schema_version_)) {  // an empty slot: present(h) is false
-        var.datasets.emplace_back();
         var.paths.emplace_back();
         continue;
       }
@@ -926,9 +934,10 @@ void OpenStore::open_variables() {
       if (h5::dataset_dims(d.get(), {path_, p}) != expected) {
         throw StoreError(path_, p, "the variable's shape does not match the store's dimensions");
       }
-      var.datasets.push_back(std::move(d));
       var.paths.push_back(p);
     }
+    var.file = file();
+    var.store = path_;
     variables_.push_back(std::move(var));
   }
   done_ = h5::open_dataset(file(), names::kDone, {path_, "/done"});
@@ -961,6 +970,29 @@ std::size_t OpenStore::slab_size(const Variable& v, std::size_t hull) const {
   std::size_t n = 1;
   for (const std::string& dim : v.descriptor->trailing_dims) n *= dimension_length(spec_, dim, hull);
   return n;
+}
+
+hid_t OpenStore::Variable::dataset(std::size_t hull) const {
+  h5::Dataset& d = open_[slot(hull)];
+  if (!d) d = h5::open_dataset(file, path(hull), {store, path(hull)});
+  return d.get();
+}
+
+void OpenStore::close_datasets() const {
+  for (const Variable& v : variables_)
+    for (h5::Dataset& d : v.open_) d.reset();
+}
+
+void OpenStore::open_datasets(const std::vector<std::size_t>& hulls) const {
+  close_datasets();
+  for (const Variable& v : variables_) {
+    if (v.descriptor->placement == Placement::root) {
+      if (v.present(0)) (void)v.dataset(0);
+      continue;
+    }
+    for (std::size_t h : hulls)
+      if (v.present(h)) (void)v.dataset(h);
+  }
 }
 
 std::vector<std::uint8_t> OpenStore::read_done() const {

@@ -30,18 +30,24 @@ inline constexpr const char* kExistsAdvice =
 
 class OpenStore {
  public:
+  // A per-condition variable. Its datasets open when first used and stay open until
+  // close_datasets(): a store of many hulls never holds every hull group's datasets at once (issue #17).
   struct Variable {
     const VariableDescriptor* descriptor = nullptr;
-    std::vector<h5::Dataset> datasets;  // root: one; hull_group: one per hull
-    std::vector<std::string> paths;     // HDF5 path of each dataset
-    hid_t dataset(std::size_t hull) const {
-      return descriptor->placement == Placement::root ? datasets[0].get() : datasets[hull].get();
-    }
-    const std::string& path(std::size_t hull) const {
-      return descriptor->placement == Placement::root ? paths[0] : paths[hull];
-    }
+    std::vector<std::string> paths;  // HDF5 path of each dataset (root: one; hull_group: one per hull)
+
+    const std::string& path(std::size_t hull) const { return paths[slot(hull)]; }
     // Whether hull `hull` has this variable (stored_for_hull: not a hull without [[points]]).
-    bool present(std::size_t hull) const { return dataset(hull) >= 0; }
+    bool present(std::size_t hull) const { return !path(hull).empty(); }
+    // The hull's dataset, opened now if it is not open.
+    hid_t dataset(std::size_t hull) const;
+
+   private:
+    friend class OpenStore;
+    std::size_t slot(std::size_t hull) const { return descriptor->placement == Placement::root ? 0 : hull; }
+    hid_t file = H5I_INVALID_HID;
+    std::string store;                       // the file's name, for messages
+    mutable std::vector<h5::Dataset> open_;  // per path; invalid while closed
   };
 
   // Creates the store with every group, dimension, variable and attribute (NaN / 0 filled), under
@@ -77,6 +83,14 @@ class OpenStore {
   void slab(const Variable& v, const engine::ConditionIndex& c, std::vector<hsize_t>& start,
             std::vector<hsize_t>& count) const;
   std::size_t slab_size(const Variable& v, std::size_t hull) const;
+
+  // Closes every open dataset of variables() (they reopen when next used). The caller flushes
+  // first: a close writes what the dataset's chunk cache still holds.
+  void close_datasets() const;
+  // Closes every open dataset of variables(), then opens the root's and those of `hulls`
+  // (ascending) variable by variable in table order, the order in which a flush writes their
+  // chunks: a writer that opens them so lays out its chunks as one that keeps every dataset open.
+  void open_datasets(const std::vector<std::size_t>& hulls) const;
 
   std::vector<std::uint8_t> read_done() const;  // in condition-id order
   std::vector<std::int8_t> read_status() const;

@@ -188,6 +188,10 @@ void copy_all(const std::vector<detail::OpenStore>& stores, const std::vector<st
   const engine::ConditionGrid grid = merged.spec().grid();
   const std::string& out = merged.path();
   const auto& vars = merged.variables();
+  // Every dataset open from the start, in the order that lays out the chunks as they always were.
+  std::vector<std::size_t> all_hulls(grid.hulls());
+  for (std::size_t h = 0; h < all_hulls.size(); ++h) all_hulls[h] = h;
+  merged.open_datasets(all_hulls);
   std::vector<std::vector<std::uint8_t>> written(vars.size());
   for (std::size_t vi = 0; vi < vars.size(); ++vi) {
     if (vars[vi].descriptor->scope != Scope::condition) written[vi].assign(grid.size(), 0);

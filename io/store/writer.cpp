@@ -17,6 +17,13 @@ namespace {
 // Axis values in a result are copies of the sweep's axes; allow for a printed-and-parsed round trip.
 constexpr double kAxisTolerance = 1e-9;
 
+// The hull groups whose datasets stay open: the sweep has hulls_in_flight (2) hulls' conditions
+// in flight at once, and a few more keep the reopening rare when they interleave.
+constexpr std::size_t kOpenHullGroups = 4;
+// Datasets are reopened after this many commits, which empties their chunk caches: HDF5 keeps
+// every written chunk there (up to 1 MiB per dataset), although the writer never reads one back.
+constexpr std::size_t kCommitsPerOpening = 64;
+
 bool same_axis_value(double a, double b) {
   return std::abs(a - b) <= kAxisTolerance * std::max(1.0, std::abs(b));
 }
@@ -42,6 +49,9 @@ struct StoreWriter::Impl {
   bool closed = false;
   bool touched_file = false;  // the current commit has started writing
   std::string failure;
+  // The hulls whose datasets are open, most recently used first, and the commits since they opened.
+  std::vector<std::size_t> open_hulls;
+  std::size_t commits_since_opening = 0;
 
   explicit Impl(detail::OpenStore s, WriterOptions o) : store(std::move(s)), options(o) {}
 
@@ -82,6 +92,22 @@ struct StoreWriter::Impl {
         }
       }
     }
+    store.close_datasets();  // commits open them in their own order (open_for)
+  }
+
+  // Opens the datasets that a commit of hull `hull` writes, unless they are open and fresh. Between
+  // commits every chunk is flushed, so closing datasets here writes nothing.
+  void open_for(std::size_t hull) {
+    const auto it = std::find(open_hulls.begin(), open_hulls.end(), hull);
+    const bool open = it != open_hulls.end();
+    if (open) open_hulls.erase(it);
+    open_hulls.insert(open_hulls.begin(), hull);
+    if (open && commits_since_opening < kCommitsPerOpening) return;
+    if (open_hulls.size() > kOpenHullGroups) open_hulls.pop_back();
+    std::vector<std::size_t> ascending = open_hulls;
+    std::sort(ascending.begin(), ascending.end());
+    store.open_datasets(ascending);
+    commits_since_opening = 0;
   }
 
   // Appends this resume's record to the history, once, before the first change to the store.
@@ -150,6 +176,7 @@ struct StoreWriter::Impl {
 
     touched_file = true;
     record_resume();
+    open_for(c.hull);
     for (const Pending& p : pending) {
       const auto& var = store.variables()[p.variable];
       std::vector<hsize_t> start, count;
@@ -173,6 +200,7 @@ struct StoreWriter::Impl {
       const VariableDescriptor& v = *store.variables()[p.variable].descriptor;
       if (v.scope != Scope::condition) written[p.variable][scope_key(v, c)] = 1;
     }
+    ++commits_since_opening;
     dirty_since_fsync = true;
     const auto now = std::chrono::steady_clock::now();
     if (now - last_fsync >= options.fsync_interval) {

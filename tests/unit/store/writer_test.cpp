@@ -67,6 +67,40 @@ TEST(StoreWriter, WritesEveryConditionAndTheReaderReadsItBackExactly) {
   EXPECT_EQ(s.hulls, (std::vector<std::string>{"wigley_I", "box barge"}));
 }
 
+TEST(StoreWriter, ConditionsOfManyHullsInterleavedReadBackExactly) {
+  // More hulls than the writer keeps open (it reopens hull groups on demand) and more commits than
+  // it writes between reopenings: every condition must still land in its own hull's slabs.
+  testing::TempDir dir;
+  StoreSpec spec = synthetic_spec();
+  const std::vector<HullInfo> two = spec.hulls;
+  for (int copy = 1; copy < 4; ++copy) {
+    for (HullInfo h : two) {
+      h.name += " " + std::to_string(copy);
+      spec.hulls.push_back(h);
+    }
+  }
+  const engine::ConditionGrid g = spec.grid();
+  const std::size_t per_hull = g.size() / g.hulls();
+  ASSERT_GT(g.size(), 64u);
+  const std::string path = dir.file("interleaved.h5");
+  {
+    StoreWriter w = StoreWriter::create(path, spec, false, every_condition_fsync());
+    for (std::size_t k = 0; k < per_hull; ++k)
+      for (std::size_t h = 0; h < g.hulls(); ++h) w.write(h, synthetic_result(spec, h * per_hull + k));
+    w.close();
+  }
+  StoreReader r(path);
+  for (std::size_t id = 0; id < g.size(); ++id) {
+    SCOPED_TRACE("condition " + std::to_string(id));
+    ASSERT_EQ(g.index(id).hull, id / per_hull);
+    const engine::ConditionResult expected = synthetic_result(spec, id);
+    const StoredCondition stored = r.condition(id);
+    expect_same(stored, expected);
+    EXPECT_EQ(stored.point_motion, expected.point_motion);
+    EXPECT_EQ(stored.relative_motion, expected.relative_motion);
+  }
+}
+
 TEST(StoreWriter, StoresTheCoefficientsOutputAndReadsItBackExactly) {
   testing::TempDir dir;
   StoreSpec spec = synthetic_spec();
