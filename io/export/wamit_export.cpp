@@ -139,8 +139,7 @@ std::vector<WamitFileSet> make_wamit_files(const StoreReader& reader, const std:
   const std::vector<std::size_t> hulls = select_hulls(spec, store_path, options.hull);
   if (!spec.coefficients) {
     throw StoreError(
-        store_path,
-        "/" + std::string(names::kHullsGroup) + "/" + group_name(spec.hulls[hulls[0]].name) + "/added_mass",
+        store_path, hull_group_path(spec.hulls[hulls[0]].name, "added_mass"),
         "the store has no coefficients (added_mass, damping, excitation, restoring), which the WAMIT "
         "files need: set [outputs] coefficients = true in the sweep config and rerun the sweep");
   }
@@ -149,7 +148,7 @@ std::vector<WamitFileSet> make_wamit_files(const StoreReader& reader, const std:
   std::vector<WamitFileSet> sets;
   for (std::size_t h : hulls) {
     const HullInfo& hull = spec.hulls[h];
-    const std::string gpath = "/" + std::string(names::kHullsGroup) + "/" + group_name(hull.name);
+    const std::string gpath = hull_group_path(hull.name);
     const HullSelection sel = select_conditions(reader, store_path, h, f0, options, notes);
     const StoredCondition& ref = sel.conditions.front();
 

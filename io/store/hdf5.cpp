@@ -31,7 +31,7 @@ herr_t collect_error(unsigned n, const H5E_error2_t* err, void* client) {
 // HDF5 keeps freed blocks on free lists for reuse, by default up to 16 MiB of blocks and 1 MiB per
 // list, which a store of many hulls fills once and then never reuses; a few hundred KiB serve the
 // writer's steady state as well.
-constexpr int kFreeListGlobalBytes = 1 << 20;
+constexpr int kFreeListGlobalBytes = 1 << 18;
 constexpr int kFreeListBytes = 1 << 16;
 
 // HDF5 1.10.8 crashes (SEGV in H5F__close_cb) when its atexit handler closes a file whose

@@ -348,23 +348,15 @@ class Creator {
                    const h5::Where& w) {
     const engine::ConditionGrid grid = spec_.grid();
     const std::string source_path =
-        v.placement == Placement::root
-            ? join("/", v.name)
-            : "/" + std::string(names::kHullsGroup) + "/" + group_name(spec_.hulls[hull].name) + "/" + v.name;
+        v.placement == Placement::root ? join("/", v.name) : hull_group_path(spec_.hulls[hull].name, v.name);
     std::map<std::vector<hsize_t>, std::string> slabs;  // slab start -> source file (first condition wins)
     for (std::size_t id = 0; id < grid.size(); ++id) {
       const engine::ConditionIndex c = grid.index(id);
       if (v.placement == Placement::hull_group && c.hull != hull) continue;
       const std::string& src = (*sources_)[id];
       if (src.empty()) continue;
-      std::vector<hsize_t> start(s.size(), 0);
-      std::size_t k = 0;
-      if (v.placement == Placement::root) start[k++] = c.hull;
-      if (v.scope != Scope::hull) {
-        start[k++] = c.heading;
-        start[k++] = c.froude;
-      }
-      if (v.scope == Scope::condition) start[k++] = c.steepness;
+      std::vector<hsize_t> start = slab_of(v, c);
+      start.resize(s.size(), 0);
       slabs.emplace(start, src);
     }
     const std::size_t lead = scope_dims(v).size();
@@ -395,7 +387,7 @@ class Creator {
 
   void create_hull_group(hid_t hulls, std::size_t index) {
     const HullInfo& h = spec_.hulls[index];
-    const std::string gpath = "/" + std::string(names::kHullsGroup) + "/" + group_name(h.name);
+    const std::string gpath = hull_group_path(h.name);
     const h5::Where w{file_, gpath};
     h5::Group g = h5::create_group(hulls, group_name(h.name), w);
     h5::write_attribute(g.get(), "hull_name", h.name, w);
@@ -642,8 +634,7 @@ void create_hull_table(const OpenStore& store, std::size_t hull_index, const Hul
   if (hull_index >= spec.hulls.size()) {
     throw StoreError(store.path(), "", "hull index " + std::to_string(hull_index) + " out of range");
   }
-  const std::string gpath =
-      "/" + std::string(names::kHullsGroup) + "/" + group_name(spec.hulls[hull_index].name);
+  const std::string gpath = hull_group_path(spec.hulls[hull_index].name);
   if (h5::link_exists(store.file(), gpath + "/" + table.group)) {
     throw StoreError(store.path(), gpath + "/" + table.group, "the table already exists");
   }
@@ -712,7 +703,7 @@ StoreSpec read_spec(hid_t file, const std::string& path, std::int64_t schema_ver
                                                         names::kInputSha256, "attribute_units"};
   bool loads = false, pressures = false, coefficients = false;
   for (const std::string& name : hull_names) {
-    const std::string gpath = "/" + std::string(names::kHullsGroup) + "/" + group_name(name);
+    const std::string gpath = hull_group_path(name);
     const h5::Where gw{path, gpath};
     h5::Group g = h5::open_group(file, gpath, gw);
     HullInfo h;
@@ -925,9 +916,8 @@ void OpenStore::open_variables() {
         continue;
       }
       const std::string name = stored_name(v, schema_version_);
-      const std::string p = v.placement == Placement::root ? "/" + name
-                                                           : "/" + std::string(names::kHullsGroup) + "/" +
-                                                                 group_name(spec_.hulls[h].name) + "/" + name;
+      const std::string p =
+          v.placement == Placement::root ? "/" + name : hull_group_path(spec_.hulls[h].name, name);
       h5::Dataset d = h5::open_dataset(file(), p, {path_, p});
       std::vector<hsize_t> expected;
       for (const std::string& dim : full_dims(v)) expected.push_back(dimension_length(spec_, dim, h));
@@ -950,17 +940,9 @@ void OpenStore::open_variables() {
 
 void OpenStore::slab(const Variable& v, const engine::ConditionIndex& c, std::vector<hsize_t>& start,
                      std::vector<hsize_t>& count) const {
-  const VariableDescriptor& d = *v.descriptor;
-  start.clear();
-  count.clear();
-  if (d.placement == Placement::root) start.push_back(c.hull);
-  if (d.scope != Scope::hull) {
-    start.push_back(c.heading);
-    start.push_back(c.froude);
-  }
-  if (d.scope == Scope::condition) start.push_back(c.steepness);
+  start = slab_of(*v.descriptor, c);
   count.assign(start.size(), 1);
-  for (const std::string& dim : d.trailing_dims) {
+  for (const std::string& dim : v.descriptor->trailing_dims) {
     start.push_back(0);
     count.push_back(dimension_length(spec_, dim, c.hull));
   }

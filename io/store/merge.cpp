@@ -205,10 +205,7 @@ void copy_all(const std::vector<detail::OpenStore>& stores, const std::vector<st
       // fill.
       if (!vars[vi].present(c.hull) || !from.variables()[vi].present(c.hull)) continue;
       if (v.scope != Scope::condition) {
-        const std::size_t key =
-            v.scope == Scope::hull
-                ? c.hull
-                : (c.hull * grid.headings() + c.heading) * grid.froude_numbers() + c.froude;
+        const std::size_t key = scope_key(v, grid, c);
         if (written[vi][key] || !slab_has_data(from, vi, c)) continue;
         written[vi][key] = 1;
       }

@@ -162,10 +162,8 @@ std::vector<VariableDescriptor> make_condition_variables() {
        "",
        "condition status: 0 not computed, 1 ok, 2 ok with warnings, negative failed (-4: roll iteration not "
        "converged, roll-coupled data NaN)",
-       {{"flag_meanings",
-         "roll_not_converged internal_error invalid_input numerical_failure not_computed ok "
-         "ok_with_warnings"}},
-       {-4.0, -3.0, -2.0, -1.0, 0.0, 1.0, 2.0},
+       {{"flag_meanings", status_flag_meanings()}},
+       status_flag_values(),
        nullptr,
        [](const ConditionResult& r) { return std::vector<double>{static_cast<double>(r.status)}; },
        nullptr});
@@ -449,6 +447,32 @@ std::string group_name(const std::string& hull_name) {
   return out;
 }
 
+std::string hull_group_path(const std::string& hull_name) {
+  return "/" + std::string(names::kHullsGroup) + "/" + group_name(hull_name);
+}
+
+std::string hull_group_path(const std::string& hull_name, const std::string& object) {
+  return hull_group_path(hull_name) + "/" + object;
+}
+
+std::vector<double> status_flag_values() {
+  std::vector<double> values;
+  for (int v = std::numeric_limits<std::int8_t>::min(); v <= std::numeric_limits<std::int8_t>::max(); ++v) {
+    if (std::string(engine::status_name(static_cast<engine::ConditionStatus>(v))) != "unknown")
+      values.push_back(v);
+  }
+  return values;
+}
+
+std::string status_flag_meanings() {
+  std::string meanings;
+  for (double v : status_flag_values()) {
+    meanings += (meanings.empty() ? "" : " ");
+    meanings += engine::status_name(static_cast<engine::ConditionStatus>(static_cast<int>(v)));
+  }
+  return meanings;
+}
+
 std::string condition_label(const StoreSpec& spec, std::size_t id) {
   auto number = [](double x) {
     std::ostringstream s;
@@ -509,6 +533,30 @@ std::vector<std::string> scope_dims(const VariableDescriptor& v) {
   }
   if (v.scope == Scope::condition) dims.push_back("wave_steepness");
   return dims;
+}
+
+std::vector<hsize_t> slab_of(const VariableDescriptor& v, const engine::ConditionIndex& c) {
+  std::vector<hsize_t> start;
+  if (v.placement == Placement::root) start.push_back(c.hull);
+  if (v.scope != Scope::hull) {
+    start.push_back(c.heading);
+    start.push_back(c.froude);
+  }
+  if (v.scope == Scope::condition) start.push_back(c.steepness);
+  return start;
+}
+
+std::size_t scope_key(const VariableDescriptor& v, const engine::ConditionGrid& g,
+                      const engine::ConditionIndex& c) {
+  switch (v.scope) {
+    case Scope::hull:
+      return c.hull;
+    case Scope::hull_heading_froude:
+      return (c.hull * g.headings() + c.heading) * g.froude_numbers() + c.froude;
+    case Scope::condition:
+      break;
+  }
+  return g.id(c);
 }
 
 std::vector<std::string> full_dims(const VariableDescriptor& v) {

@@ -139,6 +139,9 @@ HullInfo make_hull_info(const std::string& name, const std::string& title, const
 // The HDF5/netCDF group name of a hull: characters other than [A-Za-z0-9_.+-] become '_', and a
 // leading character other than a letter, digit or '_' is prefixed with '_'.
 std::string group_name(const std::string& hull_name);
+// The HDF5 path of a hull's group, "/hulls/<group_name>", and of an object in it.
+std::string hull_group_path(const std::string& hull_name);
+std::string hull_group_path(const std::string& hull_name, const std::string& object);
 
 // "condition 7 (hull 'wigley_I', heading 135, Fn 0.2, steepness 100)", for messages.
 std::string condition_label(const StoreSpec& spec, std::size_t condition_id);
@@ -190,6 +193,17 @@ std::vector<std::string> hull_group_axes(const StoreSpec& spec);
 
 // The dimensions a descriptor's scope contributes, by placement.
 std::vector<std::string> scope_dims(const VariableDescriptor& v);
+// The one rule from a condition to its slab: the indices of condition `c` along scope_dims(v)
+// (hull for a root variable, then heading and Froude number, then steepness, as the scope has them).
+std::vector<hsize_t> slab_of(const VariableDescriptor& v, const engine::ConditionIndex& c);
+// The slab a condition shares with the others of its scope, as one number: the condition id, the
+// (hull, heading, Froude number) triple or the hull (writer and merge write such a slab once).
+std::size_t scope_key(const VariableDescriptor& v, const engine::ConditionGrid& g,
+                      const engine::ConditionIndex& c);
+// The CF flag_values and flag_meanings of the `status` variable: every engine::ConditionStatus,
+// ascending, named by engine::status_name.
+std::vector<double> status_flag_values();
+std::string status_flag_meanings();
 // The full dimension names (scope dims then trailing dims).
 std::vector<std::string> full_dims(const VariableDescriptor& v);
 

@@ -56,9 +56,7 @@ struct StoreWriter::Impl {
   explicit Impl(detail::OpenStore s, WriterOptions o) : store(std::move(s)), options(o) {}
 
   std::size_t scope_key(const VariableDescriptor& v, const engine::ConditionIndex& c) const {
-    const engine::ConditionGrid g = store.spec().grid();
-    if (v.scope == Scope::hull) return c.hull;
-    return (c.hull * g.headings() + c.heading) * g.froude_numbers() + c.froude;
+    return io::scope_key(v, store.spec().grid(), c);
   }
 
   void load_state() {
