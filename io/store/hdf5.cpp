@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <iterator>
 #include <optional>
 #include <string_view>
 
@@ -110,47 +111,26 @@ void fail(const Where& where, const std::string& what) {
   throw StoreError(where.file, where.path, what + (stack.empty() ? std::string() : " [HDF5: " + stack + "]"));
 }
 
-Datatype file_type(ElementType type) {
-  hid_t base = H5T_IEEE_F64LE;
-  switch (type) {
-    case ElementType::f64:
-      base = H5T_IEEE_F64LE;
-      break;
-    case ElementType::f32:
-      base = H5T_IEEE_F32LE;
-      break;
-    case ElementType::u8:
-      base = H5T_STD_U8LE;
-      break;
-    case ElementType::i8:
-      base = H5T_STD_I8LE;
-      break;
-    case ElementType::i32:
-      base = H5T_STD_I32LE;
-      break;
-    case ElementType::text:
-      return vlen_string_type();
-  }
-  return Datatype(check_id(H5Tcopy(base), {}, "H5Tcopy"));
+const ElementTraits& element_traits(ElementType type) {
+  // In the order of ElementType; built on first use, as the H5T_* names are read from the library.
+  static const ElementTraits kTraits[] = {
+      {sizeof(double), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE},
+      {sizeof(float), H5T_IEEE_F32LE, H5T_NATIVE_FLOAT},
+      {sizeof(std::uint8_t), H5T_STD_U8LE, H5T_NATIVE_UINT8},
+      {sizeof(std::int8_t), H5T_STD_I8LE, H5T_NATIVE_INT8},
+      {sizeof(std::int32_t), H5T_STD_I32LE, H5T_NATIVE_INT32},
+      {sizeof(char*), H5I_INVALID_HID, H5I_INVALID_HID},
+  };
+  static_assert(std::size(kTraits) == static_cast<std::size_t>(ElementType::text) + 1);
+  return kTraits[static_cast<std::size_t>(type)];
 }
 
-hid_t native_type(ElementType type) {
-  switch (type) {
-    case ElementType::f64:
-      return H5T_NATIVE_DOUBLE;
-    case ElementType::f32:
-      return H5T_NATIVE_FLOAT;
-    case ElementType::u8:
-      return H5T_NATIVE_UINT8;
-    case ElementType::i8:
-      return H5T_NATIVE_INT8;
-    case ElementType::i32:
-      return H5T_NATIVE_INT32;
-    case ElementType::text:
-      break;
-  }
-  return H5I_INVALID_HID;
+Datatype file_type(ElementType type) {
+  if (type == ElementType::text) return vlen_string_type();
+  return Datatype(check_id(H5Tcopy(element_traits(type).file), {}, "H5Tcopy"));
 }
+
+hid_t native_type(ElementType type) { return element_traits(type).native; }
 
 Datatype vlen_string_type() {
   Datatype t(check_id(H5Tcopy(H5T_C_S1), {}, "H5Tcopy(H5T_C_S1)"));

@@ -96,6 +96,14 @@ using Attribute = Handle<H5Aclose>;
 // Element types the store uses.
 enum class ElementType { f64, f32, u8, i8, i32, text };  // text: variable-length UTF-8 string
 
+// What the store needs to know of an element type, in one table (element_traits).
+struct ElementTraits {
+  std::size_t bytes = 0;           // per element in memory (text: the char* of a variable-length string)
+  hid_t file = H5I_INVALID_HID;    // the file type, little-endian standard (text: none, vlen_string_type)
+  hid_t native = H5I_INVALID_HID;  // the native memory type (text: none)
+};
+const ElementTraits& element_traits(ElementType type);
+
 // The file type (little-endian, standard) and the native memory type of an element type.
 Datatype file_type(ElementType type);
 hid_t native_type(ElementType type);           // not owned; text has no native type (use vlen_string_type)

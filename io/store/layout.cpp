@@ -32,23 +32,7 @@ const std::vector<std::string> kPointComponentNames = {"x_displacement", "y_disp
 
 std::string join(const std::string& a, const std::string& b) { return a == "/" ? "/" + b : a + "/" + b; }
 
-std::size_t element_bytes(h5::ElementType t) {
-  switch (t) {
-    case h5::ElementType::f64:
-      return 8;
-    case h5::ElementType::f32:
-      return 4;
-    case h5::ElementType::u8:
-      return 1;
-    case h5::ElementType::i8:
-      return 1;
-    case h5::ElementType::i32:
-      return 4;
-    case h5::ElementType::text:
-      return sizeof(char*);
-  }
-  return 8;
-}
+std::size_t element_bytes(h5::ElementType t) { return h5::element_traits(t).bytes; }
 
 h5::PropertyList dataset_create_plist(const h5::Where& w) {
   h5::PropertyList p(h5::check_id(H5Pcreate(H5P_DATASET_CREATE), w, "H5Pcreate(H5P_DATASET_CREATE)"));
