@@ -3,11 +3,16 @@
 #include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <iterator>
 #include <optional>
 #include <string_view>
 
 namespace seasweep::io::h5 {
 namespace {
+
+// The metadata cache of an open store (file_access_plist).
+// Its memory is about 15 times its nominal size (HDF5 counts the entries' sizes on disk).
+constexpr std::size_t kMetadataCacheBytes = 256u << 10;
 
 herr_t collect_error(unsigned n, const H5E_error2_t* err, void* client) {
   auto* text = static_cast<std::string*>(client);
@@ -24,12 +29,21 @@ herr_t collect_error(unsigned n, const H5E_error2_t* err, void* client) {
   return 0;
 }
 
+// HDF5 keeps freed blocks on free lists for reuse, by default up to 16 MiB of blocks and 1 MiB per
+// list, which a store of many hulls fills once and then never reuses; a few hundred KiB serve the
+// writer's steady state as well.
+constexpr int kFreeListGlobalBytes = 1 << 18;
+constexpr int kFreeListBytes = 1 << 16;
+
 // HDF5 1.10.8 crashes (SEGV in H5F__close_cb) when its atexit handler closes a file whose
 // H5Fclose failed earlier, e.g. on a full disk. The store never needs that handler: every handle
 // is closed by RAII, and what the commit protocol flushed is on disk without it. So it is turned
-// off before the library initialises (H5dont_atexit must precede every other HDF5 call).
+// off before the library initialises (H5dont_atexit must precede every other HDF5 call), and the
+// free-list limits are set with it.
 const bool kNoAtexit = [] {
   H5dont_atexit();
+  H5set_free_list_limits(kFreeListGlobalBytes, kFreeListBytes, kFreeListGlobalBytes, kFreeListBytes,
+                         kFreeListGlobalBytes, kFreeListBytes);
   return true;
 }();
 
@@ -97,47 +111,26 @@ void fail(const Where& where, const std::string& what) {
   throw StoreError(where.file, where.path, what + (stack.empty() ? std::string() : " [HDF5: " + stack + "]"));
 }
 
-Datatype file_type(ElementType type) {
-  hid_t base = H5T_IEEE_F64LE;
-  switch (type) {
-    case ElementType::f64:
-      base = H5T_IEEE_F64LE;
-      break;
-    case ElementType::f32:
-      base = H5T_IEEE_F32LE;
-      break;
-    case ElementType::u8:
-      base = H5T_STD_U8LE;
-      break;
-    case ElementType::i8:
-      base = H5T_STD_I8LE;
-      break;
-    case ElementType::i32:
-      base = H5T_STD_I32LE;
-      break;
-    case ElementType::text:
-      return vlen_string_type();
-  }
-  return Datatype(check_id(H5Tcopy(base), {}, "H5Tcopy"));
+const ElementTraits& element_traits(ElementType type) {
+  // In the order of ElementType; built on first use, as the H5T_* names are read from the library.
+  static const ElementTraits kTraits[] = {
+      {sizeof(double), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE},
+      {sizeof(float), H5T_IEEE_F32LE, H5T_NATIVE_FLOAT},
+      {sizeof(std::uint8_t), H5T_STD_U8LE, H5T_NATIVE_UINT8},
+      {sizeof(std::int8_t), H5T_STD_I8LE, H5T_NATIVE_INT8},
+      {sizeof(std::int32_t), H5T_STD_I32LE, H5T_NATIVE_INT32},
+      {sizeof(char*), H5I_INVALID_HID, H5I_INVALID_HID},
+  };
+  static_assert(std::size(kTraits) == static_cast<std::size_t>(ElementType::text) + 1);
+  return kTraits[static_cast<std::size_t>(type)];
 }
 
-hid_t native_type(ElementType type) {
-  switch (type) {
-    case ElementType::f64:
-      return H5T_NATIVE_DOUBLE;
-    case ElementType::f32:
-      return H5T_NATIVE_FLOAT;
-    case ElementType::u8:
-      return H5T_NATIVE_UINT8;
-    case ElementType::i8:
-      return H5T_NATIVE_INT8;
-    case ElementType::i32:
-      return H5T_NATIVE_INT32;
-    case ElementType::text:
-      break;
-  }
-  return H5I_INVALID_HID;
+Datatype file_type(ElementType type) {
+  if (type == ElementType::text) return vlen_string_type();
+  return Datatype(check_id(H5Tcopy(element_traits(type).file), {}, "H5Tcopy"));
 }
+
+hid_t native_type(ElementType type) { return element_traits(type).native; }
 
 Datatype vlen_string_type() {
   Datatype t(check_id(H5Tcopy(H5T_C_S1), {}, "H5Tcopy(H5T_C_S1)"));
@@ -172,6 +165,17 @@ PropertyList file_access_plist(const Where& where) {
   check(H5Pset_libver_bounds(p.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST), where, "H5Pset_libver_bounds");
   // Lock the file where the file system supports it; do not fail where it does not (NFS).
   check(H5Pset_file_locking(p.get(), true, true), where, "H5Pset_file_locking");
+  // A bounded metadata cache. HDF5's default grows to 32 MiB while the layout of many hulls is
+  // written (thousands of object headers and B-tree nodes, each touched once); the writer's working
+  // set, the per-condition variables' headers and chunk indices, is far smaller (issue #17).
+  H5AC_cache_config_t cache;
+  cache.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+  check(H5Pget_mdc_config(p.get(), &cache), where, "H5Pget_mdc_config");
+  cache.set_initial_size = true;
+  cache.initial_size = kMetadataCacheBytes;
+  cache.min_size = kMetadataCacheBytes / 2;
+  cache.max_size = kMetadataCacheBytes;
+  check(H5Pset_mdc_config(p.get(), &cache), where, "H5Pset_mdc_config");
   return p;
 }
 

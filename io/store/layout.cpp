@@ -32,23 +32,7 @@ const std::vector<std::string> kPointComponentNames = {"x_displacement", "y_disp
 
 std::string join(const std::string& a, const std::string& b) { return a == "/" ? "/" + b : a + "/" + b; }
 
-std::size_t element_bytes(h5::ElementType t) {
-  switch (t) {
-    case h5::ElementType::f64:
-      return 8;
-    case h5::ElementType::f32:
-      return 4;
-    case h5::ElementType::u8:
-      return 1;
-    case h5::ElementType::i8:
-      return 1;
-    case h5::ElementType::i32:
-      return 4;
-    case h5::ElementType::text:
-      return sizeof(char*);
-  }
-  return 8;
-}
+std::size_t element_bytes(h5::ElementType t) { return h5::element_traits(t).bytes; }
 
 h5::PropertyList dataset_create_plist(const h5::Where& w) {
   h5::PropertyList p(h5::check_id(H5Pcreate(H5P_DATASET_CREATE), w, "H5Pcreate(H5P_DATASET_CREATE)"));
@@ -348,23 +332,15 @@ class Creator {
                    const h5::Where& w) {
     const engine::ConditionGrid grid = spec_.grid();
     const std::string source_path =
-        v.placement == Placement::root
-            ? join("/", v.name)
-            : "/" + std::string(names::kHullsGroup) + "/" + group_name(spec_.hulls[hull].name) + "/" + v.name;
+        v.placement == Placement::root ? join("/", v.name) : hull_group_path(spec_.hulls[hull].name, v.name);
     std::map<std::vector<hsize_t>, std::string> slabs;  // slab start -> source file (first condition wins)
     for (std::size_t id = 0; id < grid.size(); ++id) {
       const engine::ConditionIndex c = grid.index(id);
       if (v.placement == Placement::hull_group && c.hull != hull) continue;
       const std::string& src = (*sources_)[id];
       if (src.empty()) continue;
-      std::vector<hsize_t> start(s.size(), 0);
-      std::size_t k = 0;
-      if (v.placement == Placement::root) start[k++] = c.hull;
-      if (v.scope != Scope::hull) {
-        start[k++] = c.heading;
-        start[k++] = c.froude;
-      }
-      if (v.scope == Scope::condition) start[k++] = c.steepness;
+      std::vector<hsize_t> start = slab_of(v, c);
+      start.resize(s.size(), 0);
       slabs.emplace(start, src);
     }
     const std::size_t lead = scope_dims(v).size();
@@ -386,8 +362,16 @@ class Creator {
   }
 
   void create_hull(hid_t hulls, std::size_t index) {
+    // The hull group's scales are closed when the group is complete: a store of many hulls would
+    // otherwise hold every hull's open datasets until the whole layout is written (issue #17).
+    const std::size_t root_scales = keep_.size();
+    create_hull_group(hulls, index);
+    keep_.erase(keep_.begin() + static_cast<std::ptrdiff_t>(root_scales), keep_.end());
+  }
+
+  void create_hull_group(hid_t hulls, std::size_t index) {
     const HullInfo& h = spec_.hulls[index];
-    const std::string gpath = "/" + std::string(names::kHullsGroup) + "/" + group_name(h.name);
+    const std::string gpath = hull_group_path(h.name);
     const h5::Where w{file_, gpath};
     h5::Group g = h5::create_group(hulls, group_name(h.name), w);
     h5::write_attribute(g.get(), "hull_name", h.name, w);
@@ -634,8 +618,7 @@ void create_hull_table(const OpenStore& store, std::size_t hull_index, const Hul
   if (hull_index >= spec.hulls.size()) {
     throw StoreError(store.path(), "", "hull index " + std::to_string(hull_index) + " out of range");
   }
-  const std::string gpath =
-      "/" + std::string(names::kHullsGroup) + "/" + group_name(spec.hulls[hull_index].name);
+  const std::string gpath = hull_group_path(spec.hulls[hull_index].name);
   if (h5::link_exists(store.file(), gpath + "/" + table.group)) {
     throw StoreError(store.path(), gpath + "/" + table.group, "the table already exists");
   }
@@ -704,7 +687,7 @@ StoreSpec read_spec(hid_t file, const std::string& path, std::int64_t schema_ver
                                                         names::kInputSha256, "attribute_units"};
   bool loads = false, pressures = false, coefficients = false;
   for (const std::string& name : hull_names) {
-    const std::string gpath = "/" + std::string(names::kHullsGroup) + "/" + group_name(name);
+    const std::string gpath = hull_group_path(name);
     const h5::Where gw{path, gpath};
     h5::Group g = h5::open_group(file, gpath, gw);
     HullInfo h;
@@ -910,25 +893,25 @@ void OpenStore::open_variables() {
     var.descriptor = &v;
     const std::size_t n = v.placement == Placement::root ? 1 : spec_.hulls.size();
     for (std::size_t h = 0; h < n; ++h) {
+      var.open_.emplace_back();
       if (!stored_for_hull(spec_, v, h) ||
           !stored_in_version(v, schema_version_)) {  // an empty slot: present(h) is false
-        var.datasets.emplace_back();
         var.paths.emplace_back();
         continue;
       }
       const std::string name = stored_name(v, schema_version_);
-      const std::string p = v.placement == Placement::root ? "/" + name
-                                                           : "/" + std::string(names::kHullsGroup) + "/" +
-                                                                 group_name(spec_.hulls[h].name) + "/" + name;
+      const std::string p =
+          v.placement == Placement::root ? "/" + name : hull_group_path(spec_.hulls[h].name, name);
       h5::Dataset d = h5::open_dataset(file(), p, {path_, p});
       std::vector<hsize_t> expected;
       for (const std::string& dim : full_dims(v)) expected.push_back(dimension_length(spec_, dim, h));
       if (h5::dataset_dims(d.get(), {path_, p}) != expected) {
         throw StoreError(path_, p, "the variable's shape does not match the store's dimensions");
       }
-      var.datasets.push_back(std::move(d));
       var.paths.push_back(p);
     }
+    var.file = file();
+    var.store = path_;
     variables_.push_back(std::move(var));
   }
   done_ = h5::open_dataset(file(), names::kDone, {path_, "/done"});
@@ -941,17 +924,9 @@ void OpenStore::open_variables() {
 
 void OpenStore::slab(const Variable& v, const engine::ConditionIndex& c, std::vector<hsize_t>& start,
                      std::vector<hsize_t>& count) const {
-  const VariableDescriptor& d = *v.descriptor;
-  start.clear();
-  count.clear();
-  if (d.placement == Placement::root) start.push_back(c.hull);
-  if (d.scope != Scope::hull) {
-    start.push_back(c.heading);
-    start.push_back(c.froude);
-  }
-  if (d.scope == Scope::condition) start.push_back(c.steepness);
+  start = slab_of(*v.descriptor, c);
   count.assign(start.size(), 1);
-  for (const std::string& dim : d.trailing_dims) {
+  for (const std::string& dim : v.descriptor->trailing_dims) {
     start.push_back(0);
     count.push_back(dimension_length(spec_, dim, c.hull));
   }
@@ -961,6 +936,29 @@ std::size_t OpenStore::slab_size(const Variable& v, std::size_t hull) const {
   std::size_t n = 1;
   for (const std::string& dim : v.descriptor->trailing_dims) n *= dimension_length(spec_, dim, hull);
   return n;
+}
+
+hid_t OpenStore::Variable::dataset(std::size_t hull) const {
+  h5::Dataset& d = open_[slot(hull)];
+  if (!d) d = h5::open_dataset(file, path(hull), {store, path(hull)});
+  return d.get();
+}
+
+void OpenStore::close_datasets() const {
+  for (const Variable& v : variables_)
+    for (h5::Dataset& d : v.open_) d.reset();
+}
+
+void OpenStore::open_datasets(const std::vector<std::size_t>& hulls) const {
+  close_datasets();
+  for (const Variable& v : variables_) {
+    if (v.descriptor->placement == Placement::root) {
+      if (v.present(0)) (void)v.dataset(0);
+      continue;
+    }
+    for (std::size_t h : hulls)
+      if (v.present(h)) (void)v.dataset(h);
+  }
 }
 
 std::vector<std::uint8_t> OpenStore::read_done() const {
