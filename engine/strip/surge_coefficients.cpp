@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 
 #include "engine/errors.hpp"
 
@@ -127,6 +129,37 @@ void add_patches(const Side& a, const Side& b, std::vector<SurgeSurfacePoint>& o
   }
 }
 
+// The per-offset sums of SurgeSurface (docs/theory/surge.md §3), in the order the offsets first occur.
+void sum_per_offset(SurgeSurface& surface) {
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> offset_index;
+  std::map<double, std::vector<SurgePhaseSums>> by_x;
+  for (const SurgeSurfacePoint& g : surface.points) {
+    const double w = -2.0 * g.n1_area;
+    std::vector<SurgePhaseSums>& group = by_x[g.x];
+    for (const OffsetWeight& ow : g.weights) {
+      const auto [it, added] = offset_index.try_emplace({ow.strip, ow.offset}, surface.offset_sums.size());
+      if (added) surface.offset_sums.push_back({ow.strip, ow.offset});
+      SurgeOffsetSums& o = surface.offset_sums[it->second];
+      o.value += w * ow.value;
+      o.slope += w * ow.slope;
+      o.x_value += w * g.x * ow.value;
+      o.x_slope += w * g.x * ow.slope;
+      const auto in_group = std::find_if(group.begin(), group.end(), [&](const SurgePhaseSums& p) {
+        return p.strip == ow.strip && p.offset == ow.offset;
+      });
+      SurgePhaseSums& p =
+          in_group != group.end() ? *in_group : group.emplace_back(SurgePhaseSums{ow.strip, ow.offset});
+      p.value += w * ow.value;
+      p.slope += w * ow.slope;
+    }
+  }
+  for (const auto& [x, group] : by_x) {
+    const std::size_t begin = surface.phase_sums.size();
+    surface.phase_sums.insert(surface.phase_sums.end(), group.begin(), group.end());
+    surface.phase_groups.push_back({x, begin, surface.phase_sums.size()});
+  }
+}
+
 }  // namespace
 
 SurgeSurface surge_surface(const Hull& hull, double origin_from_fp, bool transom) {
@@ -154,6 +187,7 @@ SurgeSurface surge_surface(const Hull& hull, double origin_from_fp, bool transom
       add_patches({&tracks[j + 1], mid, true}, {&tracks[j + 1], x_of(j + 1), false}, surface.points);
     }
   }
+  sum_per_offset(surface);
   return surface;
 }
 
@@ -172,43 +206,68 @@ cd heave_diffraction_factor(const std::vector<Panel>& panels, const Eigen::Vecto
   return denominator != 0.0 ? numerator / denominator : cd(0.0);
 }
 
+cd heave_diffraction_potential_factor(const std::vector<Panel>& panels, const Eigen::VectorXcd& psi_heave,
+                                      cd diffraction_heave, const IncidentWave& wave, double density) {
+  cd denominator = 0.0;
+  for (std::size_t i = 0; i < panels.size(); ++i)
+    denominator += psi_heave(static_cast<Eigen::Index>(i)) * panels[i].normal.z * panels[i].length;
+  if (denominator == 0.0) return 0.0;
+  // -i omega_0 E = -i omega_0 D_3 / (2 rho omega omega_0 denominator).
+  return cd(0.0, -1.0) * diffraction_heave / (2.0 * density * wave.encounter_frequency * denominator);
+}
+
 SurgeCoupling surge_coupling(const SurgeSurface& surface, const SectionTable& table,
                              const std::vector<SectionState>& sections, const IncidentWave& wave,
                              double density, double inflow_speed) {
-  const double omega = wave.encounter_frequency;
-  if (omega == 0.0) throw NumericalError("surge_coupling: the encounter frequency is zero");
   if (sections.size() != table.section_count())
     throw ModelError("surge surface", "one section state per strip is needed");
-  const cd iw(0.0, omega);
-  const double w = inflow_speed;
   // -i omega_0 E_s: the diffraction potential per unit psi_3 of each section (docs/theory/surge.md §5).
   std::vector<cd> diffraction(sections.size());
   for (std::size_t s = 0; s < sections.size(); ++s)
     diffraction[s] = cd(0.0, -wave.wave_frequency) *
                      heave_diffraction_factor(table.panels(s), sections[s].psi_heave, wave);
+  return surge_coupling(surface, sections, diffraction, wave, density, inflow_speed);
+}
 
-  SurgeCoupling out;
-  for (const SurgeSurfacePoint& g : surface.points) {
-    cd psi = 0.0, psi_x = 0.0, phi = 0.0, phi_x = 0.0;
-    for (const OffsetWeight& ow : g.weights) {
-      const cd v = sections[ow.strip].offset_potentials.at(ow.offset).heave;
-      psi += ow.value * v;
-      psi_x += ow.slope * v;
-      phi += ow.value * diffraction[ow.strip] * v;
-      phi_x += ow.slope * diffraction[ow.strip] * v;
-    }
-    // F_1 = -2 sum p n1 dS over both sides (every pressure here is even in y); p_k of STF's radiation
-    // potential i omega p_k(x) psi_3 with p = -rho (i omega + W d/dx) phi (docs/theory/surge.md §4).
-    const double weight = -2.0 * g.n1_area;
-    const cd p3 = -density * iw * (iw * psi + w * psi_x);
-    const cd p5_lever = -g.x - w / iw;  // p_5 = -x - W/(i omega), p_5' = -1
-    const cd p5 = -density * iw * ((iw * p5_lever - w) * psi + w * p5_lever * psi_x);
-    const cd phase = std::exp(cd(0.0, -wave.kx * g.x));
-    const cd pd = -density * phase * (iw * phi + w * (phi_x - cd(0.0, wave.kx) * phi));
-    out.heave += weight * p3;
-    out.pitch += weight * p5;
-    out.diffraction += weight * pd;
+SurgeCoupling surge_coupling(const SurgeSurface& surface, const std::vector<SectionState>& sections,
+                             const std::vector<cd>& diffraction, const IncidentWave& wave, double density,
+                             double inflow_speed) {
+  const double omega = wave.encounter_frequency;
+  if (omega == 0.0) throw NumericalError("surge_coupling: the encounter frequency is zero");
+  if (diffraction.size() != sections.size())
+    throw ModelError("surge surface", "one diffraction factor per strip is needed");
+  const cd iw(0.0, omega);
+  const double w = inflow_speed;
+  // The per-point pressures of docs/theory/surge.md §4-5 summed per offset (SurgeSurface): with psi, psi_x
+  // the point's potential and its x-derivative, p_3 = -rho i omega (i omega psi + W psi_x) and, with
+  // p_5 = -x - W/(i omega), p_5' = -1, p_5 = -rho i omega ((-i omega x - 2 W) psi - (W x + W^2/(i omega))
+  // psi_x); F_1 = sum of -2 n1 dS p over the points (every pressure is even in y).
+  cd value = 0.0, slope = 0.0, x_value = 0.0, x_slope = 0.0;
+  for (const SurgeOffsetSums& o : surface.offset_sums) {
+    const cd v = sections[o.strip].offset_potentials[o.offset].heave;
+    value += o.value * v;
+    slope += o.slope * v;
+    x_value += o.x_value * v;
+    x_slope += o.x_slope * v;
   }
+  const cd rho_iw = -density * iw;
+  SurgeCoupling out;
+  out.heave = rho_iw * (iw * value + w * slope);
+  out.pitch = rho_iw * (-iw * x_value - 2.0 * w * value - w * x_slope - (w * w / iw) * slope);
+  // p_D = -rho e^{-i k_x x} ((i omega - i W k_x) phi + W phi_x), phi = -i omega_0 E psi_3, per x.
+  const cd speed_phase(0.0, omega - w * wave.kx);
+  for (const SurgePhaseGroup& group : surface.phase_groups) {
+    cd phi = 0.0, phi_x = 0.0;
+    for (std::size_t i = group.begin; i < group.end; ++i) {
+      const SurgePhaseSums& p = surface.phase_sums[i];
+      const cd v = diffraction[p.strip] * sections[p.strip].offset_potentials[p.offset].heave;
+      phi += p.value * v;
+      phi_x += p.slope * v;
+    }
+    const double phase = -wave.kx * group.x;
+    out.diffraction += cd(std::cos(phase), std::sin(phase)) * (speed_phase * phi + w * phi_x);
+  }
+  out.diffraction *= -density;
   return out;
 }
 

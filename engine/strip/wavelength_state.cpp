@@ -112,8 +112,15 @@ std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const
     st.excitation = wave_excitation({wave_sections, wave, model.density, g, speed, model.transom_strip,
                                      model.transom_x, model.options.surge_pressure_pitch_moment});
     if (model.options.surge == SurgeModel::strip_pressure) {  // the manual's eq. 8 (docs/theory/surge.md)
+      // -i omega_0 E of each section from its D_3 (docs/theory/surge.md §5).
+      std::vector<cd> diffraction(ns);
+      for (std::size_t s = 0; s < ns; ++s) {
+        diffraction[s] = heave_diffraction_potential_factor(table.panels(s), st.sections[s].psi_heave,
+                                                            st.excitation.sections[s].diffraction_heave, wave,
+                                                            model.density);
+      }
       const SurgeCoupling c =
-          surge_coupling(model.surge_surface, table, st.sections, wave, model.density, speed);
+          surge_coupling(model.surge_surface, st.sections, diffraction, wave, model.density, speed);
       st.radiation(0, 2) = c.heave;
       st.radiation(0, 4) = c.pitch;
       st.excitation.diffraction(0) = c.diffraction;

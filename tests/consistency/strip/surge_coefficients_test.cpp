@@ -232,6 +232,49 @@ TEST(SurgeCoupling, IsOddInTheSpeedForHeaveAndEvenForPitchOnASymmetricHull) {
   EXPECT_NEAR(std::abs(ahead.pitch - astern.pitch), 0.0, kMirror * std::abs(ahead.pitch));
 }
 
+// The per-offset sums (docs/theory/surge.md §3) against the pressures of §4-5 evaluated at every point:
+// the same sum reordered, so they agree to round-off, at speed, in oblique seas, for the old-style
+// diffraction factors and for those from the sectional D_3.
+constexpr double kReordered = 1e-12;
+TEST(SurgeCoupling, SumsPerOffsetWhatThePointQuadratureGives) {
+  const test::SolvedHull h = test::wigley_case(test::WigleyParticulars{}, 21, 9, {150.0}, {0.2}, {0.8}, 12);
+  const StripModel& m = h.prepared.model;
+  std::vector<std::string> warnings;
+  const std::vector<WavelengthState> s =
+      assemble_wavelengths(m, h.prepared.table, {150.0, 0.2, 50.0}, {0.8}, {}, warnings);
+  const WavelengthState& st = s[0];
+  const IncidentWave& wave = st.wave;
+  const double w = st.speed;
+  const cd iw(0.0, wave.encounter_frequency);
+  SurgeCoupling points;
+  for (const SurgeSurfacePoint& g : m.surge_surface.points) {
+    cd psi = 0.0, psi_x = 0.0, phi = 0.0, phi_x = 0.0;
+    for (const OffsetWeight& ow : g.weights) {
+      const cd v = st.sections[ow.strip].offset_potentials[ow.offset].heave;
+      const cd e =
+          cd(0.0, -wave.wave_frequency) *
+          heave_diffraction_factor(h.prepared.table.panels(ow.strip), st.sections[ow.strip].psi_heave, wave);
+      psi += ow.value * v, psi_x += ow.slope * v, phi += ow.value * e * v, phi_x += ow.slope * e * v;
+    }
+    const double weight = -2.0 * g.n1_area;
+    const cd lever = -g.x - w / iw;
+    points.heave += weight * -m.density * iw * (iw * psi + w * psi_x);
+    points.pitch += weight * -m.density * iw * ((iw * lever - w) * psi + w * lever * psi_x);
+    points.diffraction += weight * -m.density * std::exp(cd(0.0, -wave.kx * g.x)) *
+                          (iw * phi + w * (phi_x - cd(0.0, wave.kx) * phi));
+  }
+  const SurgeCoupling sums =
+      surge_coupling(m.surge_surface, h.prepared.table, st.sections, wave, m.density, w);
+  EXPECT_LT(std::abs(sums.heave - points.heave), kReordered * std::abs(points.heave));
+  EXPECT_LT(std::abs(sums.pitch - points.pitch), kReordered * std::abs(points.pitch));
+  EXPECT_LT(std::abs(sums.diffraction - points.diffraction), kReordered * std::abs(points.diffraction));
+  // assemble_wavelengths takes E from the sections' D_3.
+  EXPECT_LT(std::abs(st.radiation(0, 2) - points.heave), kReordered * std::abs(points.heave));
+  EXPECT_LT(std::abs(st.radiation(0, 4) - points.pitch), kReordered * std::abs(points.pitch));
+  EXPECT_LT(std::abs(st.excitation.diffraction(0) - points.diffraction),
+            kReordered * std::abs(points.diffraction));
+}
+
 // The heave-equivalent diffraction potential -i omega_0 E psi_3 (docs/theory/surge.md §5) against the exact
 // 2-D diffraction solution at the offsets (engine/loads/section_diffraction), both integrated over the same
 // patches at U = 0: p_D = -rho i omega phi_D. Exact as k -> 0, so the difference must fall with the
