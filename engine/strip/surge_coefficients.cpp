@@ -153,7 +153,10 @@ void sum_per_offset(SurgeSurface& surface) {
       p.slope += w * ow.slope;
     }
   }
-  for (const auto& [x, group] : by_x) {
+  for (auto& [x, group] : by_x) {
+    std::sort(group.begin(), group.end(), [](const SurgePhaseSums& a, const SurgePhaseSums& b) {
+      return std::pair(a.strip, a.offset) < std::pair(b.strip, b.offset);
+    });
     const std::size_t begin = surface.phase_sums.size();
     surface.phase_sums.insert(surface.phase_sums.end(), group.begin(), group.end());
     surface.phase_groups.push_back({x, begin, surface.phase_sums.size()});
@@ -258,11 +261,18 @@ SurgeCoupling surge_coupling(const SurgeSurface& surface, const std::vector<Sect
   const cd speed_phase(0.0, omega - w * wave.kx);
   for (const SurgePhaseGroup& group : surface.phase_groups) {
     cd phi = 0.0, phi_x = 0.0;
-    for (std::size_t i = group.begin; i < group.end; ++i) {
-      const SurgePhaseSums& p = surface.phase_sums[i];
-      const cd v = diffraction[p.strip] * sections[p.strip].offset_potentials[p.offset].heave;
-      phi += p.value * v;
-      phi_x += p.slope * v;
+    // The points of one x lie on one patch row: one or two strips, each a run of offsets.
+    for (std::size_t i = group.begin; i < group.end;) {
+      const std::size_t strip = surface.phase_sums[i].strip;
+      const std::vector<ModePotentials>& potentials = sections[strip].offset_potentials;
+      cd psi = 0.0, psi_x = 0.0;
+      for (; i < group.end && surface.phase_sums[i].strip == strip; ++i) {
+        const SurgePhaseSums& p = surface.phase_sums[i];
+        psi += p.value * potentials[p.offset].heave;
+        psi_x += p.slope * potentials[p.offset].heave;
+      }
+      phi += diffraction[strip] * psi;
+      phi_x += diffraction[strip] * psi_x;
     }
     const double phase = -wave.kx * group.x;
     out.diffraction += cd(std::cos(phase), std::sin(phase)) * (speed_phase * phi + w * phi_x);
