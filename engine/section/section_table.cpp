@@ -53,27 +53,30 @@ Eigen::RowVectorXd pack(const SectionCell& cell, Eigen::Index columns) {
   return row;
 }
 
-SectionState unpack(const Eigen::RowVectorXd& row, double omega, std::size_t panels, std::size_t offsets) {
-  SectionState out;
+// Fills out from fill(first, n, dst), which writes the interpolated packed columns [first, first + n)
+// to dst: straight into out's own storage, so no row and no vector is built per call (issue #17).
+template <class Fill>
+void unpack_into(const Fill& fill, double omega, std::size_t panels, std::size_t offsets, SectionState& out) {
   out.omega = omega;
+  double head[kCoefficientColumns + kWaveColumns];
+  fill(0, kCoefficientColumns + kWaveColumns, head);
   Eigen::Index k = 0;
   SectionCoefficients& c = out.coefficients;
   for (double* v : {&c.a22, &c.a33, &c.a44, &c.a24, &c.a42, &c.b22, &c.b33, &c.b44, &c.b24, &c.b42})
-    *v = row[k++];
+    *v = head[k++];
   for (std::complex<double>* v : {&out.wave_sway, &out.wave_heave, &out.wave_roll})
-    *v = {row[k], row[k + 1]}, k += 2;
-  // (re, im) pairs are the layout of std::complex<double> ([complex.numbers.general]).
+    *v = {head[k], head[k + 1]}, k += 2;
+  // (re, im) pairs are the layout of std::complex<double> ([complex.numbers.general]), and
+  // ModePotentials is three of them, the packed layout of one offset.
+  static_assert(sizeof(ModePotentials) == 6 * sizeof(double));
   const Eigen::Index np = static_cast<Eigen::Index>(panels);
   for (Eigen::VectorXcd* psi : {&out.psi_sway, &out.psi_heave, &out.psi_roll}) {
-    *psi =
-        Eigen::Map<const Eigen::VectorXcd>(reinterpret_cast<const std::complex<double>*>(row.data() + k), np);
+    psi->resize(np);
+    fill(k, 2 * np, reinterpret_cast<double*>(psi->data()));
     k += 2 * np;
   }
   out.offset_potentials.resize(offsets);
-  for (ModePotentials& p : out.offset_potentials) {
-    for (std::complex<double>* v : {&p.sway, &p.heave, &p.roll}) *v = {row[k], row[k + 1]}, k += 2;
-  }
-  return out;
+  fill(k, 6 * static_cast<Eigen::Index>(offsets), reinterpret_cast<double*>(out.offset_potentials.data()));
 }
 
 std::vector<LowFrequencyForm> low_frequency_forms(std::size_t panels, std::size_t offsets, SectionKind kind) {
@@ -117,6 +120,12 @@ bool SectionTable::interpolated(std::size_t section, std::size_t frequency) cons
 }
 
 SectionState SectionTable::at(std::size_t section, double omega) const {
+  SectionState out;
+  at(section, omega, out);
+  return out;
+}
+
+void SectionTable::at(std::size_t section, double omega, SectionState& out) const {
   const Section& s = sections_.at(section);
   if (!(omega > 0.0) || !std::isfinite(omega)) {
     throw ModelError("encounter frequency",
@@ -124,7 +133,8 @@ SectionState SectionTable::at(std::size_t section, double omega) const {
   }
   const double u = std::log(omega);
   const std::size_t nf = omegas_.size();
-  Eigen::RowVectorXd row;
+  // Each element takes the operations it took in a whole interpolated row, so the values are those of
+  // the row.
   if (u < log_omegas_.front()) {
     // Below the grid: the omega -> 0 forms of docs/theory/frank-close-fit.md §9, through the lowest grid
     // frequency (and the next one for the two-parameter forms: their local slope, which at Kb = 0.002 is
@@ -133,40 +143,51 @@ SectionState SectionTable::at(std::size_t section, double omega) const {
     const double w0 = omegas_[0], w1 = omegas_[1], r = omega / w0;
     const double q = (omega * omega - w0 * w0) / (w1 * w1 - w0 * w0);
     const double l = (u - log_omegas_[0]) / (log_omegas_[1] - log_omegas_[0]);
-    row = s.values.row(0);
-    for (Eigen::Index k = 0; k < row.size(); ++k) {
-      switch (s.low_frequency[static_cast<std::size_t>(k)]) {
-        case LowFrequencyForm::logarithmic:
-          row[k] += (s.values(1, k) - row[k]) * l;
-          break;
-        case LowFrequencyForm::quadratic:
-          row[k] += (s.values(1, k) - row[k]) * q;
-          break;
-        case LowFrequencyForm::power1:
-          row[k] *= r;
-          break;
-        case LowFrequencyForm::power2:
-          row[k] *= r * r;
-          break;
-        case LowFrequencyForm::power4:
-          row[k] *= (r * r) * (r * r);
-          break;
-        case LowFrequencyForm::power5:
-          row[k] *= (r * r) * (r * r) * r;
-          break;
+    const auto fill = [&s, r, q, l](Eigen::Index first, Eigen::Index n, double* dst) {
+      for (Eigen::Index k = first; k < first + n; ++k) {
+        double v = s.values(0, k);
+        switch (s.low_frequency[static_cast<std::size_t>(k)]) {
+          case LowFrequencyForm::logarithmic:
+            v += (s.values(1, k) - v) * l;
+            break;
+          case LowFrequencyForm::quadratic:
+            v += (s.values(1, k) - v) * q;
+            break;
+          case LowFrequencyForm::power1:
+            v *= r;
+            break;
+          case LowFrequencyForm::power2:
+            v *= r * r;
+            break;
+          case LowFrequencyForm::power4:
+            v *= (r * r) * (r * r);
+            break;
+          case LowFrequencyForm::power5:
+            v *= (r * r) * (r * r) * r;
+            break;
+        }
+        dst[k - first] = v;
       }
-    }
+    };
+    unpack_into(fill, omega, s.panels.size(), s.offsets, out);
   } else if (u >= log_omegas_.back()) {
-    row = s.values.row(static_cast<Eigen::Index>(nf - 1));
+    const Eigen::Index last = static_cast<Eigen::Index>(nf - 1);
+    const auto fill = [&s, last](Eigen::Index first, Eigen::Index n, double* dst) {
+      Eigen::Map<Eigen::RowVectorXd>(dst, n) = s.values.row(last).segment(first, n);
+    };
+    unpack_into(fill, omega, s.panels.size(), s.offsets, out);
   } else {
     // Cubic Hermite in ln omega (uniform on the default geometric grid; a33 ~ ln omega is then exact).
     const std::size_t i = pchip_interval(log_omegas_, u);
     const auto w = hermite_weights(log_omegas_[i], log_omegas_[i + 1], u);
     const Eigen::Index r = static_cast<Eigen::Index>(i);
-    row = w[0] * s.values.row(r) + w[1] * s.values.row(r + 1) + w[2] * s.slopes.row(r) +
-          w[3] * s.slopes.row(r + 1);
+    const auto fill = [&s, w, r](Eigen::Index first, Eigen::Index n, double* dst) {
+      Eigen::Map<Eigen::RowVectorXd>(dst, n).noalias() =
+          w[0] * s.values.row(r).segment(first, n) + w[1] * s.values.row(r + 1).segment(first, n) +
+          w[2] * s.slopes.row(r).segment(first, n) + w[3] * s.slopes.row(r + 1).segment(first, n);
+    };
+    unpack_into(fill, omega, s.panels.size(), s.offsets, out);
   }
-  return unpack(row, omega, s.panels.size(), s.offsets);
 }
 
 SectionCoefficients SectionTable::coefficients(std::size_t section, double omega) const {

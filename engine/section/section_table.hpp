@@ -72,6 +72,9 @@ class SectionTable {
   // section) b ~ omega^5, wave amplitudes and Im psi ~ omega^4; the finite limits approached linearly in
   // omega^2. Above the grid everything is held at the last grid frequency. Thread-safe.
   SectionState at(std::size_t section, double omega) const;
+  // The same into a caller's state: a state reused for the same section allocates nothing
+  // (its vectors already have the section's sizes), which is the condition path's (issue #17).
+  void at(std::size_t section, double omega, SectionState& out) const;
   SectionCoefficients coefficients(std::size_t section, double omega) const;
 
  private:

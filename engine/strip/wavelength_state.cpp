@@ -65,6 +65,18 @@ std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const
   const std::size_t ns = model.spans.size();
 
   std::vector<WavelengthState> states(ratios.size());
+  // Inputs reused by every wavelength: only their per-wavelength fields change (issue #17).
+  StripRadiationInput radiation_input{
+      model.spans, std::vector<SectionCoefficients>(ns), 0.0, speed, model.transom_strip, model.transom_x};
+  WaveExcitationInput excitation_input{std::vector<StripWaveSection>(ns),
+                                       {},
+                                       model.density,
+                                       g,
+                                       speed,
+                                       model.transom_strip,
+                                       model.transom_x,
+                                       model.options.surge_pressure_pitch_moment};
+  std::vector<cd> diffraction(model.options.surge == SurgeModel::strip_pressure ? ns : 0);
   for (std::size_t w = 0; w < ratios.size(); ++w) {
     WavelengthState& st = states[w];
     st.wavelength_ratio = ratios[w];
@@ -90,11 +102,9 @@ std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const
     }
     st.computed = true;
     st.sections.resize(ns);
-    std::vector<SectionCoefficients> coefficients(ns);
-    std::vector<StripWaveSection> wave_sections(ns);
     for (std::size_t s = 0; s < ns; ++s) {
       SectionState& sec = st.sections[s];
-      sec = table.at(s, std::abs(omega));
+      table.at(s, std::abs(omega), sec);
       if (omega < 0.0) {  // Re{X e^{i w t}} at w < 0 is the conjugate problem at |w|
         sec.psi_sway = sec.psi_sway.conjugate();
         sec.psi_heave = sec.psi_heave.conjugate();
@@ -102,18 +112,18 @@ std::vector<WavelengthState> assemble_wavelengths(const StripModel& model, const
         for (ModePotentials& p : sec.offset_potentials)
           p = {std::conj(p.sway), std::conj(p.heave), std::conj(p.roll)};
       }
-      coefficients[s] = sec.coefficients;
-      wave_sections[s] = {model.spans[s], &table.panels(s), &sec.psi_sway, &sec.psi_heave, &sec.psi_roll};
+      radiation_input.sections[s] = sec.coefficients;
+      excitation_input.strips[s] = {model.spans[s], &table.panels(s), &sec.psi_sway, &sec.psi_heave,
+                                    &sec.psi_roll};
     }
-    st.radiation =
-        radiation_matrix({model.spans, coefficients, omega, speed, model.transom_strip, model.transom_x});
+    radiation_input.omega = omega;
+    st.radiation = radiation_matrix(radiation_input);
     st.radiation(0, 0) =
         omega * omega * model.surge_added_mass;  // A11 (docs/theory/strip-theory.md §7), B11 = 0
-    st.excitation = wave_excitation({wave_sections, wave, model.density, g, speed, model.transom_strip,
-                                     model.transom_x, model.options.surge_pressure_pitch_moment});
+    excitation_input.wave = wave;
+    st.excitation = wave_excitation(excitation_input);
     if (model.options.surge == SurgeModel::strip_pressure) {  // the manual's eq. 8 (docs/theory/surge.md)
       // -i omega_0 E of each section from its D_3 (docs/theory/surge.md §5).
-      std::vector<cd> diffraction(ns);
       for (std::size_t s = 0; s < ns; ++s) {
         diffraction[s] = heave_diffraction_potential_factor(table.panels(s), st.sections[s].psi_heave,
                                                             st.excitation.sections[s].diffraction_heave, wave,

@@ -50,6 +50,38 @@ TEST(SectionTable, ReturnsTheSolvedCellsAtTheGridFrequencies) {
   }
 }
 
+TEST(SectionTable, FillsAReusedStateExactlyAsAFreshOneAndKeepsItsBuffersForTheSameSection) {
+  const SectionTable table = build_section_table(small_input());
+  SectionState reused;
+  // Below, inside and above the grid, alternating the two sections (different panel counts).
+  for (double omega : {0.3, 1.7, 4.2, 7.0}) {
+    for (std::size_t s : {1u, 0u}) {
+      table.at(s, omega, reused);
+      const SectionState fresh = table.at(s, omega);
+      EXPECT_EQ(reused.omega, fresh.omega);
+      EXPECT_EQ(reused.coefficients.a33, fresh.coefficients.a33);
+      EXPECT_EQ(reused.coefficients.b42, fresh.coefficients.b42);
+      EXPECT_EQ(reused.wave_roll, fresh.wave_roll);
+      EXPECT_EQ(reused.psi_sway, fresh.psi_sway);
+      EXPECT_EQ(reused.psi_heave, fresh.psi_heave);
+      EXPECT_EQ(reused.psi_roll, fresh.psi_roll);
+      ASSERT_EQ(reused.offset_potentials.size(), fresh.offset_potentials.size());
+      for (std::size_t i = 0; i < fresh.offset_potentials.size(); ++i) {
+        EXPECT_EQ(reused.offset_potentials[i].sway, fresh.offset_potentials[i].sway);
+        EXPECT_EQ(reused.offset_potentials[i].heave, fresh.offset_potentials[i].heave);
+        EXPECT_EQ(reused.offset_potentials[i].roll, fresh.offset_potentials[i].roll);
+      }
+    }
+  }
+  // The last fill (section 0, above the grid) holds real buffers: a refill must keep them.
+  EXPECT_GT(reused.psi_heave.norm(), 0.0);
+  const std::complex<double>* psi = reused.psi_heave.data();
+  const ModePotentials* offsets = reused.offset_potentials.data();
+  table.at(0, 2.5, reused);
+  EXPECT_EQ(reused.psi_heave.data(), psi);
+  EXPECT_EQ(reused.offset_potentials.data(), offsets);
+}
+
 TEST(SectionTable, KeepsNoPanelsPotentialsOrSourceStrengthsInItsCells) {
   const SectionTable table = build_section_table(small_input());
   for (std::size_t f = 0; f < 4; ++f) {
