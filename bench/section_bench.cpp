@@ -2,14 +2,26 @@
 // panel-refinement convergence study (docs/validation-section.md).
 //   section_bench            solves/s at 8..64 panels per half section and the Wigley I table
 //   section_bench --study    convergence table (semicircle, B/T = 2 rectangle, triangle)
-//   section_bench --table    Wigley I, 42 stations x 40 frequencies, 33 offsets: CPU per cell and per
+//   section_bench --panels   Ursell / Vugts / rectangle / Wigley errors against hull and lid panels per half
+//                            section (docs/validation-section.md §1; run from the source folder)
+//   section_bench --cell [R] Wigley I mid-ship (33 offsets), defaults, 40 frequencies of the hull grid, R
+//                            times: CPU per cell as the SectionTable solves it (for perf record)
+//   section_bench --lid      Wigley I mid-ship: lid panel count against a 64-panel lid
+//   (docs/validation-section.md §1) section_bench --table    Wigley I, 42 stations x 40 frequencies, 33
+//   offsets: CPU per cell and per
 //                            table, fast and reference methods (issue #17 figures)
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <fstream>
 #include <numbers>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "engine/section/close_fit.hpp"
@@ -116,6 +128,73 @@ void table_figures() {
   }
 }
 
+void cell_figures(int repeats) {
+  const HalfContour c = wigley_sections(42, 33)[20];
+  const std::vector<double> omegas = hull_frequency_grid(3.0, kG, 40);
+  CloseFitOptions o;
+  o.lid.omega_max = omegas.back();
+  const std::clock_t cpu_start = std::clock();
+  const CloseFitSection section(c, SectionKind::surface_piercing, kRho, kG, o, c);
+  const double setup = cpu_seconds_since(cpu_start);
+  std::vector<ModePotentials> extra;
+  double check = 0.0;
+  for (int r = 0; r < repeats; ++r)
+    for (double w : omegas) check += section.solve(w, &extra).coefficients.a33;
+  const double cpu = cpu_seconds_since(cpu_start);
+  const SectionSolution last = section.solve(omegas.back());
+  std::printf("# Wigley I mid-ship, 33 offsets, defaults: %zu hull + %zu lid panels, %d x 40 frequencies\n",
+              last.panels.size(), last.lid.size(), repeats);
+  std::printf("setup_ms,cpu_ms_per_cell_incl_setup,checksum\n%.3f,%.4f,%.6g\n", 1e3 * setup,
+              1e3 * cpu / (40.0 * repeats), check);
+}
+
+// Wigley I mid-ship with the hull grid's lid (omega_max = omega' 20): condition number and deviation
+// from a 64-panel lid over a dense scan of omega' 1 ... 20, per lid panel count.
+void lid_study() {
+  const HalfContour c = wigley_sections(42, 33)[20];
+  const double omega_max = hull_frequency_grid(3.0, kG, 40).back();
+  const auto section = [&](int lid) {
+    CloseFitOptions o;
+    o.lid.omega_max = omega_max;
+    o.lid.panels = lid;
+    return CloseFitSection(c, SectionKind::surface_piercing, kRho, kG, o);
+  };
+  const CloseFitSection fine = section(64);
+  std::vector<double> omegas;
+  for (int i = 0; i <= 300; ++i) omegas.push_back(std::sqrt(kG / 3.0) * std::pow(20.0, i / 300.0));
+  std::vector<std::array<double, 6>> ref;
+  for (double w : omegas) {
+    const SectionCoefficients k = fine.solve(w).coefficients;
+    ref.push_back({k.a33, k.b33, k.a22, k.b22, k.a44, k.b44});
+  }
+  std::printf(
+      "# Wigley I mid-ship, lid for omega' <= 20: worst deviation from a 64-panel lid over omega' 1..20 "
+      "(301 points), %% of each coefficient's largest value; largest condition number\n");
+  std::printf("lid_panels,lid_depth,max_condition,a33,b33,a22,b22,a44,b44\n");
+  for (int lid : {1, 2, 3, 4, 6, 8, 0}) {
+    const CloseFitSection s = section(lid);
+    double cond = 0.0, depth = 0.0;
+    std::size_t count = 0;
+    std::array<double, 6> worst{}, scale{};
+    for (std::size_t i = 0; i < omegas.size(); ++i) {
+      const SectionSolution x = s.solve(omegas[i]);
+      cond = std::max(cond, x.condition());
+      depth = x.lid_depth;
+      count = x.lid.size();
+      const SectionCoefficients& k = x.coefficients;
+      const std::array<double, 6> v{k.a33, k.b33, k.a22, k.b22, k.a44, k.b44};
+      for (int q = 0; q < 6; ++q) {
+        worst[q] = std::max(worst[q], std::abs(v[q] - ref[i][q]));
+        scale[q] = std::max(scale[q], std::abs(ref[i][q]));
+      }
+    }
+    std::printf("%zu,%.4f,%.1f", count, depth, cond);
+    for (int q = 0; q < 6; ++q) std::printf(",%.3f", 100.0 * worst[q] / scale[q]);
+    std::printf("\n");
+    std::fflush(stdout);
+  }
+}
+
 struct Case {
   const char* name;
   HalfContour contour;
@@ -164,11 +243,151 @@ void study() {
   }
 }
 
+// Numeric columns of a CSV file with a header (the first column may be text).
+std::vector<std::vector<std::string>> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    if (!cells.empty()) rows.push_back(cells);
+  }
+  return rows;
+}
+
+CloseFitOptions panel_options(int hull, int lid) {
+  CloseFitOptions o;
+  o.hull_panel_target = hull;
+  o.lid.panels = lid;
+  return o;
+}
+
+// Worst relative error of Ca, Cb, Abar over the Ursell rows (the validation test's quantities).
+void ursell_errors(int hull, int lid, const std::vector<std::vector<std::string>>& rows, double* out) {
+  const double r = 1.0, g = 9.81, rho = 1025.0, mass = rho * std::numbers::pi * r * r / 2.0;
+  CloseFitOptions o = panel_options(hull, lid);
+  o.lid.omega_max = std::sqrt(std::stod(rows.back()[0]) * g / r);
+  const CloseFitSection section(semicircle_contour(r, 32), SectionKind::surface_piercing, rho, g, o);
+  out[0] = out[1] = out[2] = 0.0;
+  for (const auto& row : rows) {
+    const double kr = std::stod(row[0]);
+    const SectionSolution s = section.solve(std::sqrt(kr * g / r));
+    out[0] = std::max(out[0], std::abs(s.coefficients.a33 / mass / std::stod(row[2]) - 1.0));
+    out[1] =
+        std::max(out[1], std::abs(s.coefficients.b33 * std::sqrt(r / g) / mass / std::stod(row[3]) - 1.0));
+    out[2] = std::max(out[2], std::abs(s.wave_ratio_heave() / std::stod(row[4]) - 1.0));
+  }
+}
+
+// Worst distance to the digitised Vugts sway curves over a +-1 % window in omega*, in full scale
+// (the validation test's measure).
+double vugts_error(int hull, int lid, const std::vector<std::vector<std::string>>& rows) {
+  const double r = 1.0, g = 9.81, rho = 1025.0, mass = rho * std::numbers::pi * r * r / 2.0;
+  double wmax = 0.0, sa = 0.0, sb = 0.0;
+  for (const auto& row : rows) {
+    wmax = std::max(wmax, std::stod(row[1]));
+    (row[0] == "a22" ? sa : sb) = std::max(row[0] == "a22" ? sa : sb, std::stod(row[2]));
+  }
+  CloseFitOptions o = panel_options(hull, lid);
+  o.lid.omega_max = 1.01 * wmax * std::sqrt(g / r);
+  const CloseFitSection section(semicircle_contour(r, 32), SectionKind::surface_piercing, rho, g, o);
+  const auto value = [&](bool a, double wstar) {
+    const double kr = std::max(wstar * wstar, 1e-4);
+    const SectionCoefficients c = section.solve(std::sqrt(kr * g / r)).coefficients;
+    return a ? c.a22 / mass : c.b22 * std::sqrt(r / g) / mass;
+  };
+  double worst = 0.0;
+  for (const auto& row : rows) {
+    const bool a = row[0] == "a22";
+    const double w = std::stod(row[1]), v = std::stod(row[2]);
+    const double lo = value(a, 0.99 * w) - v, hi = value(a, 1.01 * w) - v, mid = value(a, w) - v;
+    const double d =
+        (lo * hi <= 0.0 || lo * mid <= 0.0) ? 0.0 : std::min({std::abs(lo), std::abs(hi), std::abs(mid)});
+    worst = std::max(worst, d / (a ? sa : sb));
+  }
+  return worst;
+}
+
+// Worst error of a33, b33, a22, b22, a44, b44 over Kb = 0.25 ... 2 (lid for Kb <= 2) against a
+// 256-panel, 32-lid-panel solve of the same polygon, in percent of each coefficient's largest value.
+void converged_errors(const HalfContour& contour, double half_beam, int hull, int lid, double* out) {
+  const double g = 9.81, rho = 1025.0;
+  const auto options = [&](int h, int l) {
+    CloseFitOptions o = panel_options(h, l);
+    o.lid.omega_max = std::sqrt(2.0 * g / half_beam);
+    return o;
+  };
+  const CloseFitSection fine(contour, SectionKind::surface_piercing, rho, g, options(256, 32));
+  const CloseFitSection coarse(contour, SectionKind::surface_piercing, rho, g, options(hull, lid));
+  std::vector<std::array<double, 6>> ref, got;
+  for (int i = 0; i <= 28; ++i) {
+    const double kb = 0.25 + 0.0625 * i;
+    const double omega = std::sqrt(kb * g / half_beam);
+    for (auto* v : {&ref, &got}) {
+      const SectionCoefficients c = (v == &ref ? fine : coarse).solve(omega).coefficients;
+      v->push_back({c.a33, c.b33, c.a22, c.b22, c.a44, c.b44});
+    }
+  }
+  for (int k = 0; k < 6; ++k) {
+    double scale = 0.0, worst = 0.0;
+    for (std::size_t i = 0; i < ref.size(); ++i) scale = std::max(scale, std::abs(ref[i][k]));
+    for (std::size_t i = 0; i < ref.size(); ++i) worst = std::max(worst, std::abs(got[i][k] - ref[i][k]));
+    out[k] = 100.0 * worst / scale;
+  }
+}
+
+void panel_study() {
+  const auto ursell = read_csv("tests/data/ursell1949_semicircle_heave/ursell.csv");
+  const auto vugts = read_csv("tests/data/vugts1968_semicircle_sway/vugts_sway_theory.csv");
+  if (ursell.empty() || vugts.empty()) {
+    std::fprintf(stderr, "section_bench --panels: run from the source folder (reads tests/data/)\n");
+    return;
+  }
+  const HalfContour wigley = wigley_sections(42, 33)[20];
+  std::printf(
+      "# Ursell, Vugts: the validation tests' measures (32-chord semicircle); rectangle B/T = 2 (3 "
+      "offsets) and Wigley I mid-ship (33 offsets): worst deviation over Kb 0.25..2 from 256 + 32 "
+      "panels, %% of each coefficient's largest value\n");
+  std::printf(
+      "hull_target,lid,hull_panels_wigley,ursell_ca,ursell_cb,ursell_abar,vugts,"
+      "rect_a33,rect_b33,rect_a22,rect_b22,rect_a44,rect_b44,"
+      "wig_a33,wig_b33,wig_a22,wig_b22,wig_a44,wig_b44\n");
+  for (int hull : {24, 32, 40, 48, 64}) {
+    for (int lid : {2, 4, 6, 8, 0}) {
+      double u[3], r[6], w[6];
+      ursell_errors(hull, lid, ursell, u);
+      const double v = vugts_error(hull, lid, vugts);
+      converged_errors(rectangle_contour(2.0, 1.0), 1.0, hull, lid, r);
+      converged_errors(wigley, wigley.front().y, hull, lid, w);
+      const CloseFitSection ws(wigley, SectionKind::surface_piercing, kRho, kG, [&] {
+        CloseFitOptions o = panel_options(hull, lid);
+        o.lid.omega_max = 10.0;
+        return o;
+      }());
+      std::printf(
+          "%d,%d,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n", hull,
+          lid, ws.panels().size(), 100 * u[0], 100 * u[1], 100 * u[2], 100 * v, r[0], r[1], r[2], r[3], r[4],
+          r[5], w[0], w[1], w[2], w[3], w[4], w[5]);
+      std::fflush(stdout);
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::strcmp(argv[1], "--study") == 0) {
     study();
+  } else if (argc > 1 && std::strcmp(argv[1], "--cell") == 0) {
+    cell_figures(argc > 2 ? std::atoi(argv[2]) : 10);
+  } else if (argc > 1 && std::strcmp(argv[1], "--lid") == 0) {
+    lid_study();
+  } else if (argc > 1 && std::strcmp(argv[1], "--panels") == 0) {
+    panel_study();
   } else if (argc > 1 && std::strcmp(argv[1], "--table") == 0) {
     table_figures();
   } else {

@@ -20,13 +20,19 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // omega_max (condition number below 30 up to omega_max; the deepest lid gave 44-99 near omega_max and a
 // 9 % error in b33 of the semicircle at KR = 2.5, docs/theory/frank-close-fit.md §6).
 constexpr double kLidDepthFraction = 0.5;
-// Lid panels of about twice the mean hull panel and at most twice the lid depth (the lid only has
-// to suppress the interior mode; finer lids change a33, b33 by < 0.1 %).
-constexpr double kLidPanelToHullPanel = 2.0;
-constexpr double kLidPanelToDepth = 2.0;
+// Lid panels of at most five lid depths: the lid only has to suppress the interior mode. Longer
+// panels leave it near-singular (Wigley I mid-ship: condition 7600 at 7 depths), finer lids move b33 of
+// the semicircle at KR = 2.5 away from Ursell's value (docs/validation-section.md §1).
+constexpr double kLidPanelToDepth = 5.0;
 constexpr int kMaximumLidPanels = 64;
 
 Point2 mirror(Point2 p) { return {-p.y, p.z}; }
+
+// 1/z written out: std::complex division goes through the NaN-safe __divdc3 (3 % of a cell).
+cd inverse(cd z) {
+  const double scale = 1.0 / std::norm(z);
+  return {z.real() * scale, -z.imag() * scale};
+}
 
 double roll_normal(const Panel& p) {
   return p.mid.y * p.normal.z - p.mid.z * p.normal.y;
@@ -49,13 +55,9 @@ double lid_depth_for(SectionKind kind, const ContourParticulars& particulars, do
   return depth;
 }
 
-int lid_panel_count(const std::vector<Panel>& hull, const HalfContour& contour, double depth,
-                    const LidOptions& options) {
+int lid_panel_count(const HalfContour& contour, double depth, const LidOptions& options) {
   if (options.panels > 0) return options.panels;
-  double mean = 0.0;
-  for (const Panel& p : hull) mean += p.length;
-  mean /= static_cast<double>(hull.size());
-  const double target = std::min(kLidPanelToHullPanel * mean, kLidPanelToDepth * depth);
+  const double target = kLidPanelToDepth * depth;
   const std::vector<Panel> probe = lid_panels(contour, depth, 1);
   return std::clamp(static_cast<int>(std::ceil(probe.front().length / target)), kMinimumLidPanels,
                     kMaximumLidPanels);
@@ -72,6 +74,7 @@ void validate(double density, double gravity, const CloseFitOptions& options) {
   if (!(gravity > 0.0) || !std::isfinite(gravity))
     throw ModelError("gravity", "must be > 0, got " + std::to_string(gravity));
   if (options.panels_per_segment < 0) throw ModelError("panels_per_segment", "must be >= 0 (0 = automatic)");
+  if (options.hull_panel_target < 0) throw ModelError("hull_panel_target", "must be >= 0 (0 = default)");
   if (options.gauss_points < 1 || options.gauss_points > 16)
     throw ModelError("gauss_points", "must be in 1..16");
   if (!(options.lid.max_depth_fraction > 0.0 && options.lid.max_depth_fraction < 1.0)) {
@@ -103,10 +106,12 @@ double condition_estimate(const Lu& lu) {
 
 }  // namespace
 
-int effective_panels_per_segment(const HalfContour& contour, const CloseFitOptions& options) {
-  if (options.panels_per_segment > 0) return options.panels_per_segment;
-  const int segments = std::max(1, static_cast<int>(contour.size()) - 1);
-  return std::max(1, (kDefaultMinimumPanels + segments - 1) / segments);
+std::vector<int> effective_panels_per_segment(const HalfContour& contour, SectionKind kind,
+                                              const CloseFitOptions& options) {
+  if (options.panels_per_segment > 0)
+    return std::vector<int>(contour.size() > 0 ? contour.size() - 1 : 0, options.panels_per_segment);
+  return panels_per_segment_for_total(
+      contour, kind, options.hull_panel_target > 0 ? options.hull_panel_target : kDefaultHullPanels);
 }
 
 ModePotentials SectionSolution::potential_at(Point2 point) const {
@@ -215,10 +220,11 @@ SectionSolution solve_reference(const HalfContour& contour, SectionKind kind, do
   s.wavenumber = omega * omega / gravity;
   s.rule = gauss_legendre(options.gauss_points);
   s.method = CloseFitMethod::reference;
-  s.panels = hull_panels(contour, kind, effective_panels_per_segment(contour, options), options.spacing);
+  s.panels =
+      hull_panels(contour, kind, effective_panels_per_segment(contour, kind, options), options.spacing);
   s.lid_depth = lid_depth_for(kind, particulars, omega, gravity, options);
   if (s.lid_depth > 0.0)
-    s.lid = lid_panels(contour, s.lid_depth, lid_panel_count(s.panels, contour, s.lid_depth, options.lid));
+    s.lid = lid_panels(contour, s.lid_depth, lid_panel_count(contour, s.lid_depth, options.lid));
 
   const Eigen::Index nh = static_cast<Eigen::Index>(s.panels.size());
   const Eigen::Index n = nh + static_cast<Eigen::Index>(s.lid.size());
@@ -297,7 +303,7 @@ CloseFitSection::CloseFitSection(const HalfContour& contour, SectionKind kind, d
   validate(density, gravity, options);
   const ContourParticulars particulars = contour_particulars(contour, kind);
   rule_ = gauss_legendre(options.gauss_points);
-  hull_ = hull_panels(contour, kind, effective_panels_per_segment(contour, options), options.spacing);
+  hull_ = hull_panels(contour, kind, effective_panels_per_segment(contour, kind, options), options.spacing);
   if (options.irregular == IrregularFrequencyMode::lid && kind == SectionKind::surface_piercing &&
       options.lid.depth <= 0.0 && options.lid.omega_max <= 0.0) {
     throw ModelError("lid.omega_max",
@@ -306,7 +312,7 @@ CloseFitSection::CloseFitSection(const HalfContour& contour, SectionKind kind, d
   lid_depth_ = lid_depth_for(kind, particulars, options.lid.omega_max > 0.0 ? options.lid.omega_max : 1.0,
                              gravity, options);
   if (lid_depth_ > 0.0)
-    lid_ = lid_panels(contour, lid_depth_, lid_panel_count(hull_, contour, lid_depth_, options.lid));
+    lid_ = lid_panels(contour, lid_depth_, lid_panel_count(contour, lid_depth_, options.lid));
 
   const std::size_t nh = hull_.size();
   const std::size_t n = nh + lid_.size();
@@ -400,14 +406,15 @@ void CloseFitSection::wave_row(const Field& field, double k, bool value_only,
            {std::tuple{&ea, &ec, sa, c.length0}, std::tuple{&ec, &eb, sb, c.length1}}) {
         if (length <= 0.0) continue;
         const cd c_w = k * cd{p.tangent.z, -sigma * p.tangent.y};
-        add_wave_piece(out[j], *e0, *e1, 1.0 / c_w, exponential_segment(c_w, length), sigma, k, value_only);
+        add_wave_piece(out[j], *e0, *e1, inverse(c_w), exponential_segment(c_w, length), sigma, k,
+                       value_only);
       }
       continue;
     }
     const double sigma = sa != 0.0 ? sa : sb;
     if (sigma == 0.0) {  // a vertical panel below the field point: X = 0 along it
       const cd c_w = k * cd{p.tangent.z, 0.0};
-      add_wave_piece(out[j], ea, eb, 1.0 / c_w, exponential_segment(c_w, p.length), sigma, k, value_only);
+      add_wave_piece(out[j], ea, eb, inverse(c_w), exponential_segment(c_w, p.length), sigma, k, value_only);
       continue;
     }
     const std::size_t side = sigma > 0.0 ? 1 : 0;
@@ -450,7 +457,7 @@ SectionSolution CloseFitSection::solve(double omega, std::vector<ModePotentials>
       const Panel& p = j < hull_.size() ? hull_[j] : lid_[j - hull_.size()];
       for (const double sigma : {-1.0, 1.0}) {
         const cd c_w = k * cd{p.tangent.z, -sigma * p.tangent.y};
-        ws.inv_c_w[j][sigma > 0.0 ? 1 : 0] = 1.0 / c_w;
+        ws.inv_c_w[j][sigma > 0.0 ? 1 : 0] = inverse(c_w);
         ws.segment[j][sigma > 0.0 ? 1 : 0] = exponential_segment(c_w, p.length);
       }
     }

@@ -15,11 +15,11 @@
 
 namespace seasweep::engine {
 
-// With panels_per_segment = 0 each offset segment is split into
-// ceil(kDefaultMinimumPanels / segments) panels, so an 8-segment SMP section gets 6 panels per
-// segment and a 32-segment one gets 2 (64 per half section). Chosen from the convergence study in
-// docs/validation-section.md (a33, b33, a22, b22 within 1 % of the converged polygon value).
-inline constexpr int kDefaultMinimumPanels = 48;
+// With panels_per_segment = 0 the hull gets hull_panel_target panels per half section
+// (kDefaultHullPanels if 0): an equal share per offset segment, at least one, the remainder by
+// segment length (panels_per_segment_for_total). Chosen from the convergence study in
+// docs/validation-section.md §1.
+inline constexpr int kDefaultHullPanels = 48;
 
 struct LidOptions {
   // Highest frequency the lid must serve (rad/s); <= 0 means the frequency of the solve itself.
@@ -28,11 +28,11 @@ struct LidOptions {
   // automatic_lid_depth(2b, omega_max, g), capped at max_depth_fraction * draft.
   double depth = 0.0;
   double max_depth_fraction = 0.25;
-  // Number of lid panels; 0: panels of about twice the mean hull panel length (at most twice the
-  // lid depth), between kMinimumLidPanels and 64.
+  // Number of lid panels; 0: panels of at most five lid depths, between kMinimumLidPanels and
+  // 64 (docs/validation-section.md §1: fewer, longer lid panels disturb the hull solution less).
   int panels = 0;
 };
-inline constexpr int kMinimumLidPanels = 4;
+inline constexpr int kMinimumLidPanels = 2;
 
 // How the panel integrals of the wave term are evaluated. Both solve the same discrete equations.
 enum class CloseFitMethod {
@@ -42,7 +42,8 @@ enum class CloseFitMethod {
 
 struct CloseFitOptions {
   CloseFitMethod method = CloseFitMethod::fast;
-  int panels_per_segment = 0;                   // 0: automatic (kDefaultMinimumPanels)
+  int panels_per_segment = 0;  // > 0: this many on every offset segment
+  int hull_panel_target = 0;   // panels_per_segment = 0: panels per half section (0: default)
   PanelSpacing spacing = PanelSpacing::cosine;  // docs/validation-section.md: halves the error at 48 panels
   // lid: interior lid; none and interpolate: no lid (interpolate is applied by the SectionTable).
   IrregularFrequencyMode irregular = IrregularFrequencyMode::lid;
@@ -50,8 +51,9 @@ struct CloseFitOptions {
   int gauss_points = 4;  // per sub-panel for the bounded wave remainder (docs/theory/frank-close-fit.md §4)
 };
 
-// Number of panels per offset segment that `options` gives for `contour`.
-int effective_panels_per_segment(const HalfContour& contour, const CloseFitOptions& options);
+// Panels per offset segment that `options` gives for `contour` (0 for dropped segments).
+std::vector<int> effective_panels_per_segment(const HalfContour& contour, SectionKind kind,
+                                              const CloseFitOptions& options);
 
 // Radiation potentials per unit velocity at one point, modes 2 (sway), 3 (heave), 4 (roll about O).
 struct ModePotentials {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -141,13 +143,20 @@ constexpr int kTableNodes = kTableCells + 1;
 // Beyond, the asymptotic series reaches 1e-17 in about 10 terms and the exponentially small
 // Stokes term pi e^w is below 1e-100 wherever it is switched on (|arg w - pi| < 0.5).
 constexpr double kAsymptoticStart = kTableStart * (1 << kTableBands);
-constexpr double kFastTermTolerance = 1e-17;
+// A series is stopped at a term below 1e-15 of the sum; the terms then fall by a factor 28 (Taylor)
+// or 20 (series, |w| < 0.5) per step, so the tail is below 1e-16, far inside the stated 1e-12.
+constexpr double kFastTermTolerance = 1e-15;
 constexpr int kMaxTaylorTerms = 30;
 
-// 1/n for the series loops (a division per term would cost as much as the rest of the term).
+// 1/n and (-1)^n/n for the series loops (a division per term would cost as much as the rest of the term).
 constexpr std::array<double, kMaxTaylorTerms + 1> kReciprocal = [] {
   std::array<double, kMaxTaylorTerms + 1> r{};
   for (int n = 1; n <= kMaxTaylorTerms; ++n) r[static_cast<std::size_t>(n)] = 1.0 / n;
+  return r;
+}();
+constexpr std::array<double, kMaxTaylorTerms + 1> kSignedReciprocal = [] {
+  std::array<double, kMaxTaylorTerms + 1> r{};
+  for (int n = 1; n <= kMaxTaylorTerms; ++n) r[static_cast<std::size_t>(n)] = (n % 2 == 0 ? 1.0 : -1.0) / n;
   return r;
 }();
 
@@ -178,6 +187,29 @@ std::array<Band, kTableBands>& bands() {
 
 double band_spacing(int k) { return kTableStart * std::ldexp(2.0, k) / kTableCells; }
 
+// band_spacing and its reciprocal per band, so that the lookup needs no libm call.
+struct BandScale {
+  std::array<double, kTableBands> spacing, inverse;
+};
+const BandScale& band_scale() {
+  static const BandScale b = [] {
+    BandScale out;
+    for (int k = 0; k < kTableBands; ++k) {
+      out.spacing[static_cast<std::size_t>(k)] = band_spacing(k);
+      out.inverse[static_cast<std::size_t>(k)] = 1.0 / band_spacing(k);
+    }
+    return out;
+  }();
+  return b;
+}
+
+// floor(log2(x)) of a normal x > 0 from its exponent bits (std::frexp and std::ilogb are libm calls).
+int floor_log2(double x) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &x, sizeof bits);
+  return static_cast<int>((bits >> 52) & 0x7ff) - 1023;
+}
+
 const Band& band(int k) {
   Band& b = bands()[static_cast<std::size_t>(k)];
   std::call_once(b.once, [&b, k] {
@@ -204,13 +236,13 @@ const Band& band(int k) {
 
 // Taylor series about the node: f^(n)/n! = (f^(n-1)/(n-1)! + (-1/w_c)^n)/n, from f' = f - 1/w.
 C taylor(C w, double m) {
-  int exponent = 0;
-  std::frexp(m / kTableStart, &exponent);  // m / kTableStart in [2^(e-1), 2^e)
-  const int k = exponent - 1;
+  const int k = floor_log2(m / kTableStart);  // m / kTableStart in [2^k, 2^(k+1))
   const Band& b = band(k);
-  const double h = band_spacing(k);
-  const int ix = static_cast<int>(std::lround(-w.re / h));
-  const int iy = static_cast<int>(std::lround(w.im / h));
+  const double h = band_scale().spacing[static_cast<std::size_t>(k)];
+  const double inverse_h = band_scale().inverse[static_cast<std::size_t>(k)];
+  // Nearest node, rounding half up as std::lround does for these non-negative arguments.
+  const int ix = static_cast<int>(-w.re * inverse_h + 0.5);
+  const int iy = static_cast<int>(w.im * inverse_h + 0.5);
   const std::size_t node = static_cast<std::size_t>(iy * kTableNodes + ix);
   const C delta = w - C{-ix * h, iy * h};
   const C r = b.minus_inv[node];
@@ -276,7 +308,7 @@ ExpE1Parts exp_e1_parts(std::complex<double> w, std::complex<double> log_w) {
     const double inv = kReciprocal[static_cast<std::size_t>(n)];
     t = inv * (t * z);
     em1 = em1 + t;
-    s = s + (n % 2 == 0 ? inv : -inv) * t;
+    s = s + kSignedReciprocal[static_cast<std::size_t>(n)] * t;
     if (norm2(t) <= tolerance) break;
   }
   const C lg{kGamma + log_w.real(), log_w.imag()};

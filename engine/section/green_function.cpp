@@ -61,6 +61,12 @@ int subpanel_count(double k, double length) {
 
 Point2 reflect(Point2 p) { return {p.y, -p.z}; }
 
+// 1/z written out: std::complex division goes through the NaN-safe __divdc3.
+cd inverse(cd z) {
+  const double scale = 1.0 / std::norm(z);
+  return {z.real() * scale, -z.imag() * scale};
+}
+
 // Calls node(q, weight) at every quadrature node of the panel's wave remainder: the rule of
 // remainder_rule() on each of subpanel_count() equal subpanels.
 template <class Node>
@@ -210,7 +216,7 @@ std::complex<double> exponential_segment(std::complex<double> c_w, double length
   // (e^x - 1)/x: series below |x| = 1e-2, where 6 terms reach 1e-17.
   if (std::norm(x) < 1e-4)
     return length * (1.0 + x * (0.5 + x * (1.0 / 6.0 + x * (1.0 / 24.0 + x * (1.0 / 120.0 + x / 720.0)))));
-  return (std::exp(x) - 1.0) / c_w;
+  return (std::exp(x) - 1.0) * inverse(c_w);
 }
 
 void add_wave_piece(SourceIntegral& out, const WaveEnd& e0, const WaveEnd& e1, std::complex<double> inv,
@@ -239,7 +245,7 @@ void add_exact_wave(SourceIntegral& out, const Panel& panel, Point2 p, double k,
     const double length = std::hypot(q1.y - q0.y, q1.z - q0.z);
     if (length == 0.0) return;
     const cd c_w = k * cd{panel.tangent.z, -sigma * panel.tangent.y};
-    add_wave_piece(out, e0, e1, 1.0 / c_w, exponential_segment(c_w, length), sigma, k, value_only);
+    add_wave_piece(out, e0, e1, inverse(c_w), exponential_segment(c_w, length), sigma, k, value_only);
   };
   const double sa = sign_of(p.y - panel.start.y);
   const double sb = sign_of(p.y - panel.end.y);

@@ -103,29 +103,81 @@ ContourParticulars contour_particulars(const HalfContour& contour, SectionKind k
   return out;
 }
 
+namespace {
+
+// Whether offset segment i is wetted hull (not of zero length, on the centreplane or in the free surface).
+bool is_wetted_segment(Point2 a, Point2 b, double tol) {
+  const double length = std::hypot(b.y - a.y, b.z - a.z);
+  const bool on_centreplane = std::abs(a.y) <= tol && std::abs(b.y) <= tol;
+  const bool in_free_surface = std::abs(a.z) <= tol && std::abs(b.z) <= tol;
+  return length > tol && !on_centreplane && !in_free_surface;
+}
+
+}  // namespace
+
 std::vector<Panel> hull_panels(const HalfContour& contour, SectionKind kind, int panels_per_segment,
                                PanelSpacing spacing) {
   if (panels_per_segment < 1)
     throw ModelError("panels_per_segment", "must be >= 1, got " + std::to_string(panels_per_segment));
   contour_particulars(contour, kind);
+  return hull_panels(contour, kind, std::vector<int>(contour.size() - 1, panels_per_segment), spacing);
+}
+
+std::vector<int> panels_per_segment_for_total(const HalfContour& contour, SectionKind kind, int total) {
+  if (total < 1) throw ModelError("hull panels", "must be >= 1, got " + std::to_string(total));
+  contour_particulars(contour, kind);
+  const double tol = kRelativeGeometryTolerance * contour_scale(contour);
+  std::vector<double> length(contour.size() - 1, 0.0);
+  double perimeter = 0.0;
+  for (std::size_t i = 0; i + 1 < contour.size(); ++i) {
+    const Point2 a = contour[i];
+    const Point2 b = contour[i + 1];
+    if (is_wetted_segment(a, b, tol)) length[i] = std::hypot(b.y - a.y, b.z - a.z);
+    perimeter += length[i];
+  }
+  if (!(perimeter > 0.0)) throw ModelError("section contour", "has no wetted segment off the centreplane");
+  int segments = 0;
+  for (double l : length) segments += l > 0.0 ? 1 : 0;
+  // Every wetted segment gets the same base count, and the rest of the total goes to the segments in
+  // proportion to their length by cumulative rounding (equal segments alternate): a segment count
+  // that divides the total gives equal panels per segment, as the rule before issue #17 did.
+  const int base = std::max(1, total / segments);
+  const int extra = std::max(0, total - base * segments);
+  std::vector<int> counts(length.size(), 0);
+  double cumulative = 0.0;
+  long previous = 0;
+  for (std::size_t i = 0; i < length.size(); ++i) {
+    if (length[i] == 0.0) continue;
+    cumulative += length[i];
+    const long next = std::lround(extra * cumulative / perimeter);
+    counts[i] = base + static_cast<int>(next - previous);
+    previous = next;
+  }
+  return counts;
+}
+
+std::vector<Panel> hull_panels(const HalfContour& contour, SectionKind kind, const std::vector<int>& counts,
+                               PanelSpacing spacing) {
+  contour_particulars(contour, kind);
+  if (counts.size() + 1 != contour.size())
+    throw ModelError("panels_per_segment", "needs one count per offset segment");
   const double tol = kRelativeGeometryTolerance * contour_scale(contour);
   // Clockwise traversal (the manual's order) has the fluid on the left of the tangent rotated
   // by +90 degrees: n = (-t_z, t_y); counter-clockwise order flips it (docs/theory/frank-close-fit.md §4).
   const double orientation = closed_signed_area(contour, kind) < 0.0 ? 1.0 : -1.0;
   std::vector<Panel> panels;
-  panels.reserve((contour.size() - 1) * static_cast<std::size_t>(panels_per_segment));
   for (std::size_t i = 0; i + 1 < contour.size(); ++i) {
     const Point2 a = contour[i];
     const Point2 b = contour[i + 1];
+    if (!is_wetted_segment(a, b, tol)) continue;
+    const int n = counts[i];
+    if (n < 1) throw ModelError("panels_per_segment", "must be >= 1, got " + std::to_string(n));
     const double length = std::hypot(b.y - a.y, b.z - a.z);
-    const bool on_centreplane = std::abs(a.y) <= tol && std::abs(b.y) <= tol;
-    const bool in_free_surface = std::abs(a.z) <= tol && std::abs(b.z) <= tol;
-    if (length <= tol || on_centreplane || in_free_surface) continue;
     const Point2 t{(b.y - a.y) / length, (b.z - a.z) / length};
     const Point2 normal{-orientation * t.z, orientation * t.y};
-    for (int k = 0; k < panels_per_segment; ++k) {
-      const double s0 = split_fraction(k, panels_per_segment, spacing);
-      const double s1 = split_fraction(k + 1, panels_per_segment, spacing);
+    for (int k = 0; k < n; ++k) {
+      const double s0 = split_fraction(k, n, spacing);
+      const double s1 = split_fraction(k + 1, n, spacing);
       panels.push_back(make_panel({a.y + s0 * (b.y - a.y), a.z + s0 * (b.z - a.z)},
                                   {a.y + s1 * (b.y - a.y), a.z + s1 * (b.z - a.z)}, normal));
     }

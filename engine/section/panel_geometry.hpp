@@ -44,6 +44,16 @@ enum class PanelSpacing {
 std::vector<Panel> hull_panels(const HalfContour& contour, SectionKind kind, int panels_per_segment,
                                PanelSpacing spacing = PanelSpacing::uniform);
 
+// Panels per offset segment for `total` panels per half section: every wetted segment gets
+// max(1, total / segments), the remainder goes to the segments in proportion to their length
+// (cumulative rounding, so equal segments alternate); dropped segments (as in hull_panels) get 0.
+// The sum is the number of wetted segments when they outnumber `total`.
+std::vector<int> panels_per_segment_for_total(const HalfContour& contour, SectionKind kind, int total);
+
+// The hull panels with counts[i] panels on offset segment i (counts[i] = 0 only for dropped segments).
+std::vector<Panel> hull_panels(const HalfContour& contour, SectionKind kind, const std::vector<int>& counts,
+                               PanelSpacing spacing = PanelSpacing::uniform);
+
 // Gap left between the lid's outer end and the hull, as a fraction of the lid's span.
 inline constexpr double kLidGapFraction = 0.05;
 

@@ -53,15 +53,15 @@ std::uint64_t element_bytes(h5::ElementType t) {
 }
 
 // Hull and solution panels of the hull's widest-sampled section (close_fit.hpp: each offset segment
-// gets panels_per_segment panels, or enough for kDefaultMinimumPanels in all).
+// gets panels_per_segment panels, or they share about kDefaultHullPanels, at least one each).
 std::uint64_t section_panels(const engine::ShipModel& m, const engine::CloseFitOptions& options) {
   std::uint64_t segments = 1;
   for (const engine::Station& s : m.hull.stations())
     segments = std::max<std::uint64_t>(segments, s.offsets.size() > 1 ? s.offsets.size() - 1 : 1);
-  const std::uint64_t per_segment = options.panels_per_segment > 0
-                                        ? static_cast<std::uint64_t>(options.panels_per_segment)
-                                        : (engine::kDefaultMinimumPanels + segments - 1) / segments;
-  return segments * per_segment + kMaxLidPanels;
+  const std::uint64_t hull = options.panels_per_segment > 0
+                                 ? segments * static_cast<std::uint64_t>(options.panels_per_segment)
+                                 : std::max<std::uint64_t>(segments, engine::kDefaultHullPanels);
+  return hull + kMaxLidPanels;
 }
 
 }  // namespace

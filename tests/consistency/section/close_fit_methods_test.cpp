@@ -23,6 +23,7 @@ constexpr double kG = 9.81;
 // 2 Gauss points per sub-panel of K l <= 1 beyond 4 panel lengths, whose error (K l)^4/4320 reaches
 // 1.5e-4 of a far panel's wave term at K l = 0.9; measured: at most 3e-5 over these sections.
 constexpr double kReferenceTolerance = 1e-4;
+constexpr int kLidPanels = 16;
 // At omega = infinity both methods evaluate the same closed-form logarithms.
 constexpr double kRoundOff = 1e-10;
 
@@ -120,6 +121,10 @@ TEST(CloseFitMethods, FastAndReferenceAgreeOnRandomSectionsInEveryCoefficientAnd
       fast.lid.omega_max = std::sqrt(6.0 * kG / b);
       CloseFitOptions reference = fast;
       reference.method = CloseFitMethod::reference;
+      // The default lid's panels are up to five lid depths long, and near the lid's image the
+      // reference's remainder varies on the scale of the depth: its Gauss rule then leaves up to 4e-4.
+      // kLidPanels is about the count of the rule (at most two depths) the tolerance was measured with.
+      fast.lid.panels = reference.lid.panels = kLidPanels;
       const SectionSolution f = solve_section(section.contour, section.kind, omega, kRho, kG, fast);
       if (kb == 1.0) {  // the high-frequency limit shares the Rankine part only
         CloseFitOptions limit = reference;

@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 #include "engine/errors.hpp"
 #include "engine/section/standard_shapes.hpp"
@@ -15,14 +17,43 @@ namespace {
 constexpr double kRho = 1025.0;
 constexpr double kG = 9.81;
 
-TEST(EffectivePanelsPerSegment, GivesAtLeastTheDefaultPanelCountPerHalfSection) {
+int sum(const std::vector<int>& v) {
+  int total = 0;
+  for (int n : v) total += n;
+  return total;
+}
+
+TEST(EffectivePanelsPerSegment, SharesTheDefaultPanelCountOverTheSegmentsWithAtLeastOneEach) {
   CloseFitOptions o;
-  // The examples of close_fit.hpp: 8 segments get 6 panels each, 32 get 2 (ceil(48 / 32)), 64 get 1.
-  EXPECT_EQ(effective_panels_per_segment(semicircle_contour(1.0, 8), o), 6);
-  EXPECT_EQ(effective_panels_per_segment(semicircle_contour(1.0, 32), o), 2);
-  EXPECT_EQ(effective_panels_per_segment(semicircle_contour(1.0, 64), o), 1);
+  const SectionKind kind = SectionKind::surface_piercing;
+  // 8 equal chords share kDefaultHullPanels equally; 32 and 64 equal chords get 1 or 2 each, alternating.
+  EXPECT_EQ(effective_panels_per_segment(semicircle_contour(1.0, 8), kind, o),
+            std::vector<int>(8, kDefaultHullPanels / 8));
+  const std::vector<int> c32 = effective_panels_per_segment(semicircle_contour(1.0, 32), kind, o);
+  EXPECT_EQ(sum(c32), kDefaultHullPanels);
+  EXPECT_EQ(*std::min_element(c32.begin(), c32.end()), kDefaultHullPanels / 32);
+  EXPECT_LE(*std::max_element(c32.begin(), c32.end()), kDefaultHullPanels / 32 + 1);
+  const std::vector<int> c64 = effective_panels_per_segment(semicircle_contour(1.0, 64), kind, o);
+  EXPECT_EQ(c64, std::vector<int>(64, 1));  // more segments than the target: one each
+  o.hull_panel_target = 20;
+  EXPECT_EQ(sum(effective_panels_per_segment(semicircle_contour(1.0, 8), kind, o)), 20);
   o.panels_per_segment = 3;
-  EXPECT_EQ(effective_panels_per_segment(semicircle_contour(1.0, 64), o), 3);
+  EXPECT_EQ(effective_panels_per_segment(semicircle_contour(1.0, 64), kind, o), std::vector<int>(64, 3));
+}
+
+TEST(EffectivePanelsPerSegment, GivesTheRemainderToLongerSegmentsAndDroppedSegmentsNone) {
+  // Rectangle B/T = 6: a side of 1 m and a bottom of 3 m. 8 panels divide evenly (4 + 4, as the rule
+  // before issue #17); of 5, the one left over after 2 + 2 goes to the bottom. A repeated last point (a
+  // zero-length segment) gets none.
+  const HalfContour c = {{3.0, 0.0}, {3.0, -1.0}, {0.0, -1.0}};
+  const SectionKind kind = SectionKind::surface_piercing;
+  CloseFitOptions o;
+  o.hull_panel_target = 8;
+  EXPECT_EQ(effective_panels_per_segment(c, kind, o), (std::vector<int>{4, 4}));
+  o.hull_panel_target = 5;
+  EXPECT_EQ(effective_panels_per_segment(c, kind, o), (std::vector<int>{2, 3}));
+  const HalfContour with_dropped = {{3.0, 0.0}, {3.0, -1.0}, {0.0, -1.0}, {0.0, -1.0}};
+  EXPECT_EQ(effective_panels_per_segment(with_dropped, kind, o), (std::vector<int>{2, 3, 0}));
 }
 
 TEST(SolveSection, ReturnsPotentialsAndSourcesForEveryPanel) {
