@@ -340,7 +340,7 @@ void converged_errors(const HalfContour& contour, double half_beam, int hull, in
   }
 }
 
-void panel_study() {
+void panel_study(const std::vector<int>& hulls, const std::vector<int>& lids) {
   const auto ursell = read_csv("tests/data/ursell1949_semicircle_heave/ursell.csv");
   const auto vugts = read_csv("tests/data/vugts1968_semicircle_sway/vugts_sway_theory.csv");
   if (ursell.empty() || vugts.empty()) {
@@ -356,8 +356,8 @@ void panel_study() {
       "hull_target,lid,hull_panels_wigley,ursell_ca,ursell_cb,ursell_abar,vugts,"
       "rect_a33,rect_b33,rect_a22,rect_b22,rect_a44,rect_b44,"
       "wig_a33,wig_b33,wig_a22,wig_b22,wig_a44,wig_b44\n");
-  for (int hull : {24, 32, 40, 48, 64}) {
-    for (int lid : {2, 4, 6, 8, 0}) {
+  for (int hull : hulls) {
+    for (int lid : lids) {
       double u[3], r[6], w[6];
       ursell_errors(hull, lid, ursell, u);
       const double v = vugts_error(hull, lid, vugts);
@@ -387,7 +387,11 @@ int main(int argc, char** argv) {
   } else if (argc > 1 && std::strcmp(argv[1], "--lid") == 0) {
     lid_study();
   } else if (argc > 1 && std::strcmp(argv[1], "--panels") == 0) {
-    panel_study();
+    // --panels [HULL LID]: one row; default the study's grid (lid 0: the default lid rule).
+    if (argc > 3)
+      panel_study({std::atoi(argv[2])}, {std::atoi(argv[3])});
+    else
+      panel_study({24, 32, 40, 48, 64}, {2, 4, 6, 8, 0});
   } else if (argc > 1 && std::strcmp(argv[1], "--table") == 0) {
     table_figures();
   } else {

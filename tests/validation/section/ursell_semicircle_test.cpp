@@ -25,8 +25,8 @@ std::vector<UrsellRow> read_ursell() {
   return rows;
 }
 
-// The criterion. The measured worst case is 0.4 % (Ca) and 0.8 % (Cb at KR = 2.5): the
-// first-order panel error of the default refinement plus the lid's share (docs/validation-section.md).
+// The criterion. The measured worst case is 0.56 % (Ca) and 0.86 % (Cb at KR = 2.5): the
+// first-order panel error of the default refinement plus the lid's share (docs/validation-section.md §1).
 constexpr double kRelativeTolerance = 0.01;
 
 TEST(UrsellSemicircle, HeaveAddedMassAndDampingAgreeWithinOnePercentIncludingTheIrregularFrequency) {
