@@ -140,7 +140,7 @@ constexpr double kTableStart = 0.5;
 constexpr int kTableBands = 9;  // up to 256
 constexpr int kTableCells = 40;
 constexpr int kTableNodes = kTableCells + 1;
-// Beyond, the asymptotic series reaches 1e-17 in about 10 terms and the exponentially small
+// Beyond, the asymptotic series reaches 1e-15 in about 8 terms and the exponentially small
 // Stokes term pi e^w is below 1e-100 wherever it is switched on (|arg w - pi| < 0.5).
 constexpr double kAsymptoticStart = kTableStart * (1 << kTableBands);
 // A series is stopped at a term below 1e-15 of the sum; the terms then fall by a factor 28 (Taylor)
