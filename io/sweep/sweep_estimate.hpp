@@ -11,14 +11,14 @@
 namespace seasweep::io {
 
 // The benchmark figures the time estimate is built from, measured with `seasweep bench
-// configs/sweeps/90-benchmark.toml` and build/bench/section_bench on the project's 2-core shared
-// development machine (docs/validation.md "Benchmarks", Release build, 1 thread):
-// a section-table cell (one 2-D close-fit solve at one frequency, 48 panels with the lid): 21 s CPU
-// for Wigley I's 81 stations x 40 frequencies (3,240 cells), about 6.5 ms.
-inline constexpr double kBenchSecondsPerSectionCell = 6.5e-3;
-// One condition of Wigley I (39 sections, 30 wavelengths): 19.1 ms, dominated by the per-section,
-// per-wavelength assembly, so it is scaled per section and wavelength.
-inline constexpr double kBenchSecondsPerSectionWavelength = 19.1e-3 / (39.0 * 30.0);
+// configs/sweeps/91-job.toml` on the project's 2-core shared development machine (docs/validation.md
+// "Benchmarks", Release build, 1 thread, load average 1.4, session 5): a section-table cell (one 2-D
+// close-fit solve at one frequency, Wigley I 33 offsets, 48 hull + 9 lid panels): 2.93 s CPU for
+// 40 sections x 50 frequencies, about 1.47 ms.
+inline constexpr double kBenchSecondsPerSectionCell = 1.47e-3;
+// One condition of the same hull (40 sections, 30 wavelengths, motions only): 5.84 ms, dominated by
+// the per-section, per-wavelength assembly, so it is scaled per section and wavelength.
+inline constexpr double kBenchSecondsPerSectionWavelength = 5.84e-3 / (40.0 * 30.0);
 
 struct SweepEstimate {
   std::size_t hulls = 0;
