@@ -7,13 +7,11 @@
 #include <numbers>
 #include <string_view>
 
+#include "io/axis_match.hpp"
 #include "io/errors.hpp"
 
 namespace seasweep::io {
 namespace {
-
-// Axis values (wave steepness, Froude number) come from the config: equal to rounding.
-constexpr double kAxisValueTolerance = 1e-9;
 
 double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 
@@ -53,7 +51,7 @@ std::size_t find_axis_value(const std::vector<double>& axis, const std::string& 
                             const std::string& store_path, double value) {
   std::string values;
   for (std::size_t i = 0; i < axis.size(); ++i) {
-    if (std::abs(axis[i] - value) <= kAxisValueTolerance * std::max(1.0, std::abs(axis[i]))) return i;
+    if (same_axis_value(value, axis[i])) return i;
     values += (values.empty() ? "" : ", ") + format_short(axis[i]);
   }
   throw ConfigError(store_path + ": the store has no " + what + " " + format_short(value) +

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "engine/condition/prepared_hull.hpp"
+#include "io/axis_match.hpp"
 #include "io/store/history.hpp"
 #include "io/store/layout.hpp"
 #include "io/store/sections_table.hpp"
@@ -14,19 +15,12 @@
 namespace seasweep::io {
 namespace {
 
-// Axis values in a result are copies of the sweep's axes; allow for a printed-and-parsed round trip.
-constexpr double kAxisTolerance = 1e-9;
-
 // The hull groups whose datasets stay open: the sweep has hulls_in_flight (2) hulls' conditions
 // in flight at once, and a few more keep the reopening rare when they interleave.
 constexpr std::size_t kOpenHullGroups = 4;
 // Datasets are reopened after this many commits, which empties their chunk caches: HDF5 keeps
 // every written chunk there (up to 1 MiB per dataset), although the writer never reads one back.
 constexpr std::size_t kCommitsPerOpening = 64;
-
-bool same_axis_value(double a, double b) {
-  return std::abs(a - b) <= kAxisTolerance * std::max(1.0, std::abs(b));
-}
 
 }  // namespace
 
